@@ -1,0 +1,184 @@
+"""The paper's analytic model applied to a parameter set: available energy (Eq 24), V_MBE
+(Eq 18), the constant-deceleration thermal stop (C10)-(C11) with Eq (22), and cooling (C12).
+
+These functions are what the CLI and the validation call. SI in, SI out; the dictionaries
+returned by ``*_summary`` functions carry unit-suffixed keys for the edges.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from . import atmosphere, thermal
+from ._checks import check
+from .errors import ParameterError
+from .params import AircraftParameters
+from .units import FT, KT, ZERO_C
+from .vmbe import HEADWIND_FACTOR, TAILWIND_FACTOR, VmbeResult, vmbe
+
+
+@dataclass(frozen=True)
+class EnergyBudget:
+    """Brake energies of Eq (24) and Figure 10 [J]: ABE = MBE - RBE - TBE.
+
+    mbe : maximum brake energy of the heat stack at this wear, from the reference temperature
+    rbe : residual energy already stored at the initial brake temperature
+    tbe : taxi brake energy still to come before the takeoff
+    abe : available brake energy for an RTO
+    """
+
+    mbe: float
+    rbe: float
+    tbe: float
+
+    @property
+    def abe(self) -> float:
+        return self.mbe - self.rbe - self.tbe
+
+
+def energy_budget(ac: AircraftParameters, wear: float = 0.0, brake_temp: float | None = None,
+                  taxi_energy: float = 0.0) -> EnergyBudget:
+    """Brake energy budget for a wear state [-] and initial brake temperature [K], Eq (24).
+
+    With a heat stack, MBE(w) = M_B(w) c_B (T_max - T_ref), RBE = M_B(w) c_B (T_i - T_ref)
+    (T_ref the reference initial temperature of the design MBE, T_max derived from it); this
+    is the exact form of the scaling Eq (19) linearises. Without heat-stack data only the
+    design MBE is known and wear and brake temperature cannot be applied.
+    """
+    w = check("wear", wear, "-", lo=0.0, hi=1.0)
+    tbe = check("taxi_energy", taxi_energy, "J", lo=0.0)
+    a = ac.airplane
+    if a.design_mbe is None:
+        raise ParameterError("aircraft", ac.label, "-", "a parameter set with design_mbe_ft_lbf",
+                             "this set gives no design MBE")
+    if ac.heat_stack is None or a.mbe_reference_brake_temp is None:
+        if w != 0.0 or brake_temp is not None:
+            raise ParameterError("wear" if w else "brake_temp", w if w else brake_temp, "-" if w else "K",
+                                 "not applicable", f"aircraft {ac.label} has no heat-stack data for Eq (19)")
+        return EnergyBudget(mbe=a.design_mbe, rbe=0.0, tbe=tbe)
+    t_ref = a.mbe_reference_brake_temp
+    t_max = ac.max_heat_stack_temp
+    ti = t_ref if brake_temp is None else check("brake_temp", brake_temp, "K", lo=0.0, lo_open=True,
+                                                why="below absolute zero")
+    if ti >= t_max:
+        raise ParameterError("brake_temp", ti - ZERO_C, "C", f"< {t_max - ZERO_C:.1f}",
+                             "the brakes are already at the maximum heat-stack temperature")
+    cap = ac.heat_stack.heat_capacity(w)  # type: ignore[union-attr]
+    return EnergyBudget(mbe=cap * (t_max - t_ref), rbe=cap * (ti - t_ref), tbe=tbe)
+
+
+@dataclass(frozen=True)
+class VmbeCase:
+    """A V_MBE result with what it came from (SI)."""
+
+    result: VmbeResult
+    budget: EnergyBudget
+    pressure_altitude: float | None
+    oat: float | None
+    cas: float | None
+
+
+def vmbe_for(ac: AircraftParameters, mass: float, pressure_altitude: float = 0.0, oat: float | None = None,
+             sigma: float | None = None, headwind: float = 0.0, slope: float = 0.0, braking_length: float = 0.0,
+             wear: float = 0.0, brake_temp: float | None = None, taxi_energy: float = 0.0,
+             headwind_factor: float = HEADWIND_FACTOR, tailwind_factor: float = TAILWIND_FACTOR) -> VmbeCase:
+    """V_MBE of an airplane in given conditions, Eq (18) with Eq (24)'s available energy.
+
+    mass [kg]; pressure_altitude [m] and oat [K] (None: ISA) give sigma, unless ``sigma`` [-]
+    overrides the atmosphere; headwind [m/s] (negative tailwind); slope [rad] positive
+    uphill over braking_length [m]; wear [-]; brake_temp [K]; taxi_energy [J].
+    The CAS is computed (compressible) when the atmosphere is known.
+    """
+    m = check("mass", mass, "kg", lo=0.0, lo_open=True)
+    if m > 1.5 * ac.airplane.mstow:
+        raise ParameterError("mass", m, "kg", f"(0, {1.5 * ac.airplane.mstow:g}]",
+                             f"more than 1.5 x the MSTOW of {ac.label}")
+    budget = energy_budget(ac, wear, brake_temp, taxi_energy)
+    if budget.abe <= 0.0:
+        raise ParameterError("taxi_energy", taxi_energy, "J", f"< {budget.mbe - budget.rbe:.4g}",
+                             "no brake energy is left for a rejected takeoff")
+    if sigma is None:
+        s = float(atmosphere.density_ratio(pressure_altitude, oat))
+        pa: float | None = pressure_altitude
+    else:
+        s = check("sigma", sigma, "-", lo=0.0, hi=1.5, lo_open=True)
+        pa, oat = None, None
+    res = vmbe(budget.abe, m, ac.airplane.k, s, headwind, slope, braking_length, headwind_factor, tailwind_factor)
+    cas = float(atmosphere.tas_to_cas(res.tas, pa, oat)) if pa is not None else None
+    return VmbeCase(res, budget, pa, oat, cas)
+
+
+@dataclass(frozen=True)
+class StopCase:
+    """An analytic constant-deceleration stop of a parameter set."""
+
+    stop: thermal.ConstantDecelStop
+    heat_capacity: float   #: M_B c_B [J/K]
+    area: float            #: A_B [m^2]
+    alpha: float           #: combined coefficient [W/(m^2 K)]
+    biot: float | None     #: Biot number of a disc with this alpha [-]
+
+    def history(self, n: int = 201) -> pd.DataFrame:
+        """Time history with unit-suffixed columns."""
+        t = np.linspace(0.0, self.stop.stop_time, n)
+        v = self.stop.speed(t)
+        temp = self.stop.temperature(t)
+        x = self.stop.v0 * t - 0.5 * self.stop.decel * t ** 2
+        power = self.stop.R / self.stop.v0 * v * self.heat_capacity if self.stop.v0 > 0 else 0.0 * t
+        return pd.DataFrame({"time_s": t, "ground_speed_mps": v, "ground_speed_kt": v / KT, "distance_m": x,
+                             "decel_mps2": np.full_like(t, self.stop.decel), "brake_temp_c": temp - ZERO_C,
+                             "brake_power_w": power})
+
+
+def stop_for(ac: AircraftParameters, mass: float, v0: float, decel: float = 5.6, wear: float = 0.0,
+             initial_temp: float = 400.0, ambient: float = 350.0, alpha: float = 100.0,
+             slope: float = 0.0) -> StopCase:
+    """Analytic constant-deceleration stop (C10)-(C11) of a parameter set.
+
+    mass [kg], v0 ground speed [m/s], decel [m/s^2], wear [-], initial_temp and ambient [K],
+    alpha the combined convection + radiation coefficient [W/(m^2 K)], slope [rad].
+    Defaults are the paper's Figure 7 conditions (400 K, 350 K, 100 W/(m^2 K), 5.6 m/s^2).
+    """
+    ac.require("heat_stack")
+    hs = ac.heat_stack
+    assert hs is not None
+    m = check("mass", mass, "kg", lo=0.0, lo_open=True)
+    if m > 1.5 * ac.airplane.mstow:
+        raise ParameterError("mass", m, "kg", f"(0, {1.5 * ac.airplane.mstow:g}]",
+                             f"more than 1.5 x the MSTOW of {ac.label}")
+    cap = hs.heat_capacity(wear)
+    area = hs.area(wear)
+    stop = thermal.constant_decel_stop(m, v0, decel, cap, area, alpha, initial_temp, ambient, ac.airplane.k, slope)
+    biot = None
+    if hs.conductivity is not None:
+        biot = float(thermal.biot_number(alpha, hs.conductivity, thermal.volume_to_area(hs.disc_radius, hs.thickness(wear))))
+    return StopCase(stop, cap, area, alpha, biot)
+
+
+def stop_summary(case: StopCase) -> dict[str, float | None]:
+    """The ``stop`` command's JSON object (unit-suffixed keys)."""
+    s = case.stop
+    return {
+        "stop_time_s": s.stop_time,
+        "stop_distance_m": s.stop_distance,
+        "stop_distance_ft": s.stop_distance / FT,
+        "peak_temp_c": s.peak_temperature - ZERO_C,
+        "peak_time_s": s.peak_time,
+        "temp_rise_c": s.peak_temperature - s.temp0,
+        "brake_energy_j": s.brake_energy,
+        "initial_speed_mps": s.v0,
+        "decel_mps2": s.decel,
+        "heat_capacity_j_k": case.heat_capacity,
+        "area_m2": case.area,
+        "decay_constant_per_s": s.D,
+        "biot": case.biot,
+    }
+
+
+def decay_constant_for(ac: AircraftParameters, alpha: float, wear: float = 0.0) -> float:
+    """Cooling decay constant D = alpha A_B / (M_B c_B) [1/s] of a parameter set's heat stack."""
+    ac.require("heat_stack")
+    assert ac.heat_stack is not None
+    return float(thermal.decay_constant(alpha, ac.heat_stack.area(wear), ac.heat_stack.heat_capacity(wear)))

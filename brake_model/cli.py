@@ -1,0 +1,329 @@
+"""Command-line interface: ``brake-model COMMAND ...``.
+
+Aviation units at this edge only (flags and report columns say their unit); everything is
+converted to SI before it reaches the physics. Every command prints a table for people or,
+with ``--json``, one JSON object. Bad input prints one line and exits with status 2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+from .errors import BrakeModelError, ParameterError
+from .units import FT, KT, MJ, ZERO_C
+
+Row = tuple[str, str, str, str]  # key, label, unit, format
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argparse parser whose errors are one line and exit status 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _num(name: str, lo: float | None = None, hi: float | None = None) -> Callable[[str], float]:
+    """argparse type: a finite float in [lo, hi], with a message naming the flag."""
+    def conv(text: str) -> float:
+        try:
+            v = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name} = {text!r} is not a number") from None
+        if not math.isfinite(v):
+            raise argparse.ArgumentTypeError(f"{name} = {text} is not finite")
+        return v
+    return conv
+
+
+def _fmt(value: Any, fmt: str) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, (list, tuple)):
+        return ", ".join(_fmt(v, fmt) for v in value)
+    if isinstance(value, float):
+        return format(value, fmt)
+    return str(value)
+
+
+def _emit(summary: dict[str, Any], rows: Sequence[Row], as_json: bool, title: str = "") -> None:
+    if as_json:
+        print(json.dumps(summary, allow_nan=False))
+        return
+    if title:
+        print(title)
+    lw = max(len(r[1]) for r in rows)
+    vals = [_fmt(summary.get(r[0]), r[3]) for r in rows]
+    vw = max(len(v) for v in vals)
+    for (key, label, unit, _), v in zip(rows, vals):
+        print(f"  {label:<{lw}}  {v:>{vw}}  {unit}")
+
+
+def _speed_arg(args: argparse.Namespace) -> float:
+    if args.speed_mps is not None:
+        if args.speed_mps <= 0:
+            raise ParameterError("--speed-mps", args.speed_mps, "m/s", "> 0")
+        return args.speed_mps
+    if args.speed_kt <= 0:
+        raise ParameterError("--speed-kt", args.speed_kt, "kt", "> 0")
+    return args.speed_kt * KT
+
+
+def _temp_k(name: str, temp_c: float) -> float:
+    if temp_c <= -ZERO_C:
+        raise ParameterError(name, temp_c, "C", f"> {-ZERO_C}", "below absolute zero")
+    return temp_c + ZERO_C
+
+
+def _slope(args: argparse.Namespace) -> tuple[float, float]:
+    slope = args.slope_pct / 100.0
+    length = 0.0 if args.slope_length_ft is None else args.slope_length_ft * FT
+    if args.slope_length_ft is not None and args.slope_length_ft < 0:
+        raise ParameterError("--slope-length-ft", args.slope_length_ft, "ft", ">= 0")
+    if slope != 0.0 and args.slope_length_ft is None:
+        raise ParameterError("--slope-length-ft", "(missing)", "ft", "> 0",
+                             "a runway slope needs the length it acts over")
+    return slope, length
+
+
+def _mass(args: argparse.Namespace) -> float:
+    if not args.mass_kg > 0:
+        raise ParameterError("--mass-kg", args.mass_kg, "kg", "> 0")
+    return args.mass_kg
+
+
+# ----------------------------------------------------------------------------- vmbe
+def cmd_vmbe(args: argparse.Namespace) -> None:
+    from . import atmosphere
+    from .analytic import vmbe_for
+    from .params import load_aircraft
+
+    ac = load_aircraft(args.aircraft)
+    if args.sigma is not None and not (0.0 < args.sigma <= 1.5):
+        raise ParameterError("--sigma", args.sigma, "-", "(0, 1.5]")
+    if not 0.0 <= args.wear <= 1.0:
+        raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+    if args.taxi_energy_mj < 0:
+        raise ParameterError("--taxi-energy-mj", args.taxi_energy_mj, "MJ", ">= 0")
+    slope, length = _slope(args)
+    oat = None if args.oat_c is None else _temp_k("--oat-c", args.oat_c)
+    bt = None if args.brake_temp_c is None else _temp_k("--brake-temp-c", args.brake_temp_c)
+    case = vmbe_for(ac, _mass(args), pressure_altitude=args.pressure_altitude_ft * FT, oat=oat, sigma=args.sigma,
+                    headwind=args.wind_kt * KT, slope=slope, braking_length=length, wear=args.wear,
+                    brake_temp=bt, taxi_energy=args.taxi_energy_mj * MJ,
+                    headwind_factor=args.headwind_factor, tailwind_factor=args.tailwind_factor)
+    r, b = case.result, case.budget
+    sigma = float(r.sigma)
+    summary = {
+        "aircraft": ac.label,
+        "vmbe_keas": float(r.eas) / KT,
+        "vmbe_ktas": float(r.tas) / KT,
+        "vmbe_gs_kt": float(r.ground_speed) / KT,
+        "vmbe_kcas": None if case.cas is None else case.cas / KT,
+        "sigma": sigma,
+        "density_altitude_ft": float(atmosphere.density_altitude(sigma)) / FT if 0.297 <= sigma <= 1.08 else None,
+        "design_mbe_j": ac.airplane.design_mbe,
+        "mbe_j": b.mbe,
+        "residual_energy_j": b.rbe,
+        "taxi_energy_j": b.tbe,
+        "available_energy_j": b.abe,
+        "max_brake_temp_c": (ac.max_heat_stack_temp - ZERO_C) if ac.heat_stack is not None
+        and ac.airplane.mbe_reference_brake_temp is not None else None,
+        "mass_kg": args.mass_kg,
+    }
+    rows: list[Row] = [
+        ("vmbe_keas", "V_MBE", "KEAS", ".1f"), ("vmbe_kcas", "V_MBE", "KCAS", ".1f"),
+        ("vmbe_ktas", "V_MBE", "KTAS", ".1f"), ("vmbe_gs_kt", "V_MBE (energy limit, ground speed)", "kt", ".1f"),
+        ("sigma", "density ratio sigma", "-", ".4f"), ("density_altitude_ft", "density altitude", "ft", ".0f"),
+        ("mbe_j", "maximum brake energy at this wear", "J", ".4e"), ("residual_energy_j", "residual energy", "J", ".4e"),
+        ("taxi_energy_j", "taxi energy", "J", ".4e"), ("available_energy_j", "available energy (Eq 24)", "J", ".4e"),
+        ("max_brake_temp_c", "heat-stack temperature limit", "C", ".1f"),
+    ]
+    _emit(summary, rows, args.json, f"V_MBE, {ac.display_name}, {args.mass_kg:g} kg (Eq 18)")
+
+
+# ----------------------------------------------------------------------------- stop
+def cmd_stop(args: argparse.Namespace) -> None:
+    from .analytic import stop_for, stop_summary
+    from .params import load_aircraft
+
+    ac = load_aircraft(args.aircraft)
+    if not 0.0 <= args.wear <= 1.0:
+        raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+    if not args.decel_mps2 > 0:
+        raise ParameterError("--decel-mps2", args.decel_mps2, "m/s^2", "> 0")
+    if args.h_w_m2k < 0:
+        raise ParameterError("--h-w-m2k", args.h_w_m2k, "W/(m^2 K)", ">= 0")
+    slope = args.slope_pct / 100.0
+    case = stop_for(ac, _mass(args), _speed_arg(args), args.decel_mps2, args.wear,
+                    _temp_k("--initial-temp-c", args.initial_temp_c), _temp_k("--ambient-temp-c", args.ambient_temp_c),
+                    args.h_w_m2k, slope)
+    summary: dict[str, Any] = {"aircraft": ac.label, "model": "analytic", **stop_summary(case)}
+    if args.history:
+        write_table(case.history(), Path(args.history))
+        summary["history"] = args.history
+    rows: list[Row] = [
+        ("stop_time_s", "stop time", "s", ".2f"), ("stop_distance_m", "stop distance", "m", ".2f"),
+        ("stop_distance_ft", "stop distance", "ft", ".2f"), ("peak_temp_c", "peak heat-stack temperature", "C", ".2f"),
+        ("peak_time_s", "time of peak", "s", ".2f"), ("temp_rise_c", "temperature rise", "C", ".2f"),
+        ("brake_energy_j", "brake energy", "J", ".4e"), ("decay_constant_per_s", "cooling constant D", "1/s", ".5f"),
+        ("biot", "Biot number", "-", ".4f"),
+    ]
+    _emit(summary, rows, args.json, f"Constant-deceleration stop, {ac.display_name} (Eqs C11, 22)")
+
+
+# ----------------------------------------------------------------------------- cooling
+def cmd_cooling(args: argparse.Namespace) -> None:
+    from . import thermal
+    from .analytic import decay_constant_for
+    from .params import load_aircraft
+
+    for name, v in (("--from-c", args.from_c), ("--ambient-c", args.ambient_c), ("--to-c", args.to_c)):
+        _temp_k(name, v)
+    if args.d_per_s is not None:
+        if args.d_per_s <= 0:
+            raise ParameterError("--d-per-s", args.d_per_s, "1/s", "> 0")
+        d = args.d_per_s
+        label = "given"
+    else:
+        if args.aircraft is None or args.h_w_m2k is None:
+            raise ParameterError("--d-per-s", "(missing)", "1/s", "> 0", "give --d-per-s, or --aircraft with --h-w-m2k")
+        if args.h_w_m2k <= 0:
+            raise ParameterError("--h-w-m2k", args.h_w_m2k, "W/(m^2 K)", "> 0")
+        if not 0.0 <= args.wear <= 1.0:
+            raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+        ac = load_aircraft(args.aircraft)
+        d = decay_constant_for(ac, args.h_w_m2k, args.wear)
+        label = ac.label
+    if not args.ambient_c < args.to_c <= args.from_c:
+        raise ParameterError("--to-c", args.to_c, "C", f"({args.ambient_c:g}, {args.from_c:g}]",
+                             "the target must lie between the ambient and the starting temperature")
+    t = float(thermal.cooling_time(args.from_c, args.to_c, args.ambient_c, d))
+    half = float(thermal.half_time(args.from_c, args.ambient_c, d)) if args.from_c / 2 > args.ambient_c else None
+    summary = {"time_min": t / 60.0, "time_s": t, "d_per_s": d, "half_time_min": None if half is None else half / 60.0,
+               "from_c": args.from_c, "to_c": args.to_c, "ambient_c": args.ambient_c, "d_source": label}
+    rows: list[Row] = [("time_min", f"time from {args.from_c:g} C to {args.to_c:g} C", "min", ".1f"),
+                       ("d_per_s", "decay constant D", "1/s", ".6f"),
+                       ("half_time_min", "half-time (Eq C14, Celsius)", "min", ".1f")]
+    _emit(summary, rows, args.json, f"Brake cooling, ambient {args.ambient_c:g} C (Eq C12)")
+
+
+# ----------------------------------------------------------------------------- aircraft, demo
+def cmd_aircraft(args: argparse.Namespace) -> None:
+    from .params import available_aircraft, load_aircraft
+
+    out = []
+    for ident in available_aircraft():
+        ac = load_aircraft(ident)
+        out.append({"id": ident, "name": ac.name, "path": str(ac.path)})
+    if args.json:
+        print(json.dumps(out))
+    else:
+        for a in out:
+            print(f"  {a['id']:<20} {a['name']}")
+
+
+def cmd_demo(args: argparse.Namespace) -> None:
+    from .demo import run_demo
+    run_demo()
+
+
+# ----------------------------------------------------------------------------- tables out
+def write_table(df: Any, path: Path) -> None:
+    """Write a DataFrame as CSV or parquet, chosen by the file suffix."""
+    suffix = path.suffix.lower()
+    if suffix == ".csv":
+        df.to_csv(path, index=False)
+    elif suffix == ".parquet":
+        try:
+            df.to_parquet(path, index=False)
+        except ImportError:
+            raise ParameterError("--history", str(path), "-", "a .csv file",
+                                 "parquet needs pyarrow: pip install 'brake-model[parquet]'") from None
+    else:
+        raise ParameterError("--history", str(path), "-", "a file ending in .csv or .parquet")
+
+
+# ----------------------------------------------------------------------------- parser
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="brake-model", description="Airplane brake energy: V_MBE, heat-stack temperatures, RTOs "
+                "(after Daidzic 2017). Knots are international knots (1852 m/h).")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    def common(sp: argparse.ArgumentParser, aircraft_required: bool = True) -> None:
+        sp.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+        if aircraft_required:
+            sp.add_argument("--aircraft", required=True, help="parameter set ID (see 'brake-model aircraft'), "
+                            "ID:variant, or a path to a parameters.toml")
+
+    v = sub.add_parser("vmbe", help="maximum braking energy speed, Eq (18)")
+    common(v)
+    v.add_argument("--mass-kg", type=_num("--mass-kg"), required=True)
+    v.add_argument("--pressure-altitude-ft", type=_num("--pressure-altitude-ft"), default=0.0)
+    v.add_argument("--oat-c", type=_num("--oat-c"), default=None, help="outside air temperature (default ISA)")
+    v.add_argument("--sigma", type=_num("--sigma"), default=None, help="density ratio; overrides the atmosphere")
+    v.add_argument("--wind-kt", type=_num("--wind-kt"), default=0.0, help="headwind component; negative = tailwind")
+    v.add_argument("--headwind-factor", type=_num("--headwind-factor"), default=0.5)
+    v.add_argument("--tailwind-factor", type=_num("--tailwind-factor"), default=1.5)
+    v.add_argument("--slope-pct", type=_num("--slope-pct"), default=0.0, help="runway gradient, positive uphill")
+    v.add_argument("--slope-length-ft", type=_num("--slope-length-ft"), default=None,
+                   help="length the slope acts over (braking length or the whole ASDA)")
+    v.add_argument("--wear", type=_num("--wear"), default=0.0, help="brake wear fraction, 0 new .. 1 fully worn")
+    v.add_argument("--brake-temp-c", type=_num("--brake-temp-c"), default=None, help="initial brake temperature")
+    v.add_argument("--taxi-energy-mj", type=_num("--taxi-energy-mj"), default=0.0)
+    v.set_defaults(func=cmd_vmbe)
+
+    s = sub.add_parser("stop", help="constant-deceleration thermal stop (C11), or the dynamic model")
+    common(s)
+    s.add_argument("--mass-kg", type=_num("--mass-kg"), required=True)
+    g = s.add_mutually_exclusive_group(required=True)
+    g.add_argument("--speed-kt", type=_num("--speed-kt"), help="ground speed at brakes on [kt]")
+    g.add_argument("--speed-mps", type=_num("--speed-mps"), help="ground speed at brakes on [m/s]")
+    s.add_argument("--decel-mps2", type=_num("--decel-mps2"), default=5.6)
+    s.add_argument("--wear", type=_num("--wear"), default=0.0)
+    s.add_argument("--initial-temp-c", type=_num("--initial-temp-c"), default=126.85)
+    s.add_argument("--ambient-temp-c", type=_num("--ambient-temp-c"), default=76.85)
+    s.add_argument("--h-w-m2k", type=_num("--h-w-m2k"), default=100.0, help="combined convection+radiation coefficient")
+    s.add_argument("--slope-pct", type=_num("--slope-pct"), default=0.0)
+    s.add_argument("--history", default=None, help="write the time history to FILE.csv or FILE.parquet")
+    s.set_defaults(func=cmd_stop)
+
+    c = sub.add_parser("cooling", help="brake cooling time, Eq (C12)")
+    common(c, aircraft_required=False)
+    c.add_argument("--from-c", type=_num("--from-c"), required=True)
+    c.add_argument("--ambient-c", type=_num("--ambient-c"), required=True)
+    c.add_argument("--to-c", type=_num("--to-c"), required=True)
+    c.add_argument("--d-per-s", type=_num("--d-per-s"), default=None, help="decay constant D")
+    c.add_argument("--aircraft", default=None)
+    c.add_argument("--h-w-m2k", type=_num("--h-w-m2k"), default=None)
+    c.add_argument("--wear", type=_num("--wear"), default=0.0)
+    c.set_defaults(func=cmd_cooling)
+
+    a = sub.add_parser("aircraft", help="list the shipped parameter sets")
+    a.add_argument("--json", action="store_true")
+    a.set_defaults(func=cmd_aircraft)
+
+    d = sub.add_parser("demo", help="a short demonstration of the analytic model")
+    d.set_defaults(func=cmd_demo)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``brake-model`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        args.func(args)
+    except BrakeModelError as exc:
+        print(f"brake-model {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        return 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,113 @@
+"""Bad input: each a clear one-line error naming the parameter, its value and valid range;
+the CLI exits 2 without a traceback."""
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from brake_model import thermal, vmbe
+from brake_model.analytic import vmbe_for
+from brake_model.cli import main
+from brake_model.errors import DataFileError, ParameterError
+from brake_model.params import load_aircraft
+
+GOOD = (Path(__file__).parent.parent / "aircraft" / "B737-400" / "parameters.toml").read_text()
+
+
+@pytest.mark.parametrize("kwargs,name", [
+    (dict(mass=-1.0), "mass"), (dict(mass=0.0), "mass"), (dict(mass=float("nan")), "mass"),
+    (dict(sigma=0.0), "sigma"), (dict(sigma=1.6), "sigma"), (dict(wear=-0.1), "wear"), (dict(wear=1.01), "wear"),
+    (dict(brake_temp=-1.0), "brake_temp"), (dict(slope=-0.02), "braking_length"),
+])
+def test_python_errors_name_the_parameter(b737, kwargs, name):
+    args = dict(mass=60_000.0)
+    args.update(kwargs)
+    with pytest.raises(ParameterError) as e:
+        vmbe_for(b737, args.pop("mass"), **args)
+    assert e.value.name == name
+    msg = str(e.value)
+    assert name in msg and "valid range" in msg and "\n" not in msg
+
+
+def test_vectorised_nan_is_rejected():
+    with pytest.raises(ParameterError, match="mass"):
+        vmbe.vmbe(2.6e8, np.array([60_000.0, np.nan]))
+
+
+def test_thermal_bad_input():
+    with pytest.raises(ParameterError, match="decel"):
+        thermal.constant_decel_stop(68_000, 80, 0.0, 3e5, 7.0, 100, 400, 350)
+    with pytest.raises(ParameterError, match="temp0"):
+        thermal.constant_decel_stop(68_000, 80, 5.0, 3e5, 7.0, 100, -5, 350)
+    with pytest.raises(ParameterError, match="temp_to"):
+        thermal.cooling_time(800, 50, 100, 0.001)
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "-5"], "--mass-kg = -5 kg"),
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "0"], "--mass-kg = 0 kg"),
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "nan"], "not finite"),
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "6e4", "--sigma", "1.7"], "--sigma = 1.7"),
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "6e4", "--sigma", "0"], "(0, 1.5]"),
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "6e4", "--wear", "2"], "[0, 1]"),
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "6e4", "--brake-temp-c", "-300"], "absolute zero"),
+    (["vmbe", "--aircraft", "B737-400", "--mass-kg", "6e4", "--slope-pct", "-2"], "--slope-length-ft"),
+    (["vmbe", "--aircraft", "A380", "--mass-kg", "6e4"], "aircraft = 'A380'"),
+    (["stop", "--aircraft", "B737-400", "--mass-kg", "6e4", "--speed-kt", "150", "--initial-temp-c", "-280"], "absolute zero"),
+    (["cooling", "--from-c", "800", "--ambient-c", "100", "--to-c", "50", "--d-per-s", "0.001"], "--to-c = 50"),
+    (["stop", "--aircraft", "G450", "--mass-kg", "3e4", "--speed-kt", "150"], "no heat_stack data"),
+    (["vmbe", "--aircraft", "B737-400"], "--mass-kg"),
+])
+def test_cli_one_line_exit_2(capsys, argv, needle):
+    with pytest.raises(SystemExit) as e:
+        rc = main(argv)
+        raise SystemExit(rc)
+    assert e.value.code == 2
+    err = capsys.readouterr().err
+    assert needle in err
+    assert err.count("\n") == 1 and "Traceback" not in err
+
+
+def _write(tmp_path, text):
+    p = tmp_path / "parameters.toml"
+    p.write_text(text)
+    return p
+
+
+@pytest.mark.parametrize("edit,needle", [
+    (lambda s: s.replace("mstow_kg = 68000", "mstow_kg = 68000\nmstow_lb = 1"), "unknown key airplane.mstow_lb"),
+    (lambda s: s.replace("disc_radius_m = 0.25\n", ""), "missing key heat_stack.disc_radius_m"),
+    (lambda s: s.replace("mstow_kg = 68000", 'mstow_kg = "heavy"'), "must be a number"),
+    (lambda s: s.replace("emissivity = 0.55", "emissivity = 1.5"), "heat_stack.emissivity = 1.5"),
+    (lambda s: s.replace("braked_wheels = 4", "braked_wheels = 4.5"), "must be an integer"),
+    (lambda s: s.replace("[aero]", "[aerodynamics]"), "unknown top-level key aerodynamics"),
+    (lambda s: s.replace("[airplane]", "[airplane"), "not valid TOML"),
+    (lambda s: s.replace('schema = "brake-model/aircraft/1"', 'schema = "v0"'), "schema"),
+    (lambda s: s.replace('"tire.peak_slip"', '"tire.peak_slipp"'), "sources names unknown field"),
+    (lambda s: s.replace("disc_thickness_worn_mm = 22", "disc_thickness_worn_mm = 40"), "larger than"),
+])
+def test_malformed_parameter_file(tmp_path, edit, needle):
+    text = edit(GOOD)
+    assert text != GOOD
+    with pytest.raises(DataFileError) as e:
+        load_aircraft(_write(tmp_path, text))
+    assert needle in str(e.value)
+
+
+def test_good_copy_loads(tmp_path):
+    assert load_aircraft(_write(tmp_path, GOOD)).heat_stack.mass() > 700
+
+
+def test_unknown_variant(b737):
+    with pytest.raises(ParameterError, match="as-computed"):
+        load_aircraft("B737-400:nonsense")
+
+
+def test_console_script_malformed_file(tmp_path):
+    p = _write(tmp_path, GOOD.replace("emissivity = 0.55", "emissivity = -1"))
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "vmbe", "--aircraft", str(p), "--mass-kg", "6e4"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and "emissivity = -1" in r.stderr and "Traceback" not in r.stderr

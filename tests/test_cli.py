@@ -1,0 +1,68 @@
+import json
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+from brake_model.cli import main
+
+
+def run_json(capsys, argv):
+    assert main(argv + ["--json"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_vmbe_json_keys(capsys):
+    out = run_json(capsys, ["vmbe", "--aircraft", "B737-400", "--mass-kg", "60000", "--pressure-altitude-ft", "3600",
+                            "--wind-kt", "-10", "--slope-pct", "-2", "--slope-length-ft", "2250", "--wear", "0.5",
+                            "--brake-temp-c", "150", "--taxi-energy-mj", "5"])
+    for k in ("vmbe_keas", "vmbe_ktas", "vmbe_gs_kt", "sigma", "mbe_j", "available_energy_j"):
+        assert isinstance(out[k], float)
+    assert out["vmbe_ktas"] == pytest.approx(out["vmbe_gs_kt"] - 15.0)
+    assert out["vmbe_keas"] == pytest.approx(out["vmbe_ktas"] * out["sigma"] ** 0.5)
+    assert out["available_energy_j"] == pytest.approx(out["mbe_j"] - out["residual_energy_j"] - 5e6)
+
+
+def test_vmbe_sigma_override(capsys):
+    out = run_json(capsys, ["vmbe", "--aircraft", "B737-400", "--mass-kg", "68000", "--sigma", "0.9"])
+    assert out["sigma"] == 0.9 and out["vmbe_keas"] == pytest.approx(171.9 * 0.9 ** 0.5, abs=0.05)
+
+
+def test_stop_json_and_history(capsys, tmp_path):
+    h = tmp_path / "h.csv"
+    out = run_json(capsys, ["stop", "--aircraft", "B737-400:as-computed", "--mass-kg", "68000", "--speed-mps", "87.51",
+                            "--history", str(h)])
+    for k in ("stop_time_s", "stop_distance_m", "stop_distance_ft", "peak_temp_c", "peak_time_s", "temp_rise_c",
+              "brake_energy_j"):
+        assert isinstance(out[k], float)
+    assert out["peak_temp_c"] == pytest.approx(880.55, rel=0.005)
+    df = pd.read_csv(h)
+    assert {"time_s", "ground_speed_kt", "brake_temp_c", "distance_m"} <= set(df.columns)
+    assert df["brake_temp_c"].max() == pytest.approx(out["peak_temp_c"], abs=0.5)
+    assert df["distance_m"].iloc[-1] == pytest.approx(out["stop_distance_m"], rel=1e-9)
+
+
+def test_cooling_json(capsys):
+    out = run_json(capsys, ["cooling", "--from-c", "800", "--ambient-c", "100", "--to-c", "400", "--d-per-s", "0.0005"])
+    assert 28.0 < out["time_min"] < 28.5
+    out = run_json(capsys, ["cooling", "--from-c", "800", "--ambient-c", "100", "--to-c", "200",
+                            "--aircraft", "B737-400", "--h-w-m2k", "25"])
+    assert out["time_min"] == pytest.approx(65, abs=0.5)
+
+
+def test_table_output(capsys):
+    assert main(["vmbe", "--aircraft", "B737-400", "--mass-kg", "68000"]) == 0
+    out = capsys.readouterr().out
+    assert "KEAS" in out and "171.9" in out
+
+
+def test_demo_runs():
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "demo"], capture_output=True, text=True)
+    assert r.returncode == 0 and "V_MBE" in r.stdout and "Table 3" in r.stdout
+
+
+def test_aircraft_list(capsys):
+    assert main(["aircraft", "--json"]) == 0
+    ids = {a["id"] for a in json.loads(capsys.readouterr().out)}
+    assert {"B737-400", "G450", "widebody-410klbf"} <= ids
