@@ -51,7 +51,7 @@ def _fmt(value: Any, fmt: str) -> str:
 
 def _emit(summary: dict[str, Any], rows: Sequence[Row], as_json: bool, title: str = "") -> None:
     if as_json:
-        print(json.dumps(summary, allow_nan=False))
+        print(json.dumps(summary, allow_nan=False, default=float))
         return
     if title:
         print(title)
@@ -158,6 +158,9 @@ def cmd_stop(args: argparse.Namespace) -> None:
     if args.h_w_m2k < 0:
         raise ParameterError("--h-w-m2k", args.h_w_m2k, "W/(m^2 K)", ">= 0")
     slope = args.slope_pct / 100.0
+    if args.model == "dynamic":
+        _stop_dynamic(args, ac, slope)
+        return
     case = stop_for(ac, _mass(args), _speed_arg(args), args.decel_mps2, args.wear,
                     _temp_k("--initial-temp-c", args.initial_temp_c), _temp_k("--ambient-temp-c", args.ambient_temp_c),
                     args.h_w_m2k, slope)
@@ -173,6 +176,34 @@ def cmd_stop(args: argparse.Namespace) -> None:
         ("biot", "Biot number", "-", ".4f"),
     ]
     _emit(summary, rows, args.json, f"Constant-deceleration stop, {ac.display_name} (Eqs C11, 22)")
+
+
+def _stop_dynamic(args: argparse.Namespace, ac: Any, slope: float) -> None:
+    from .dynamic import DynamicConfig, run_stop
+
+    cfg = DynamicConfig(braking=args.braking, decel=args.decel_mps2, anti_skid=args.anti_skid, surface=args.surface,
+                        thermal=args.thermal, wear=args.wear, initial_temp=_temp_k("--initial-temp-c", args.initial_temp_c),
+                        ambient=_temp_k("--ambient-temp-c", args.ambient_temp_c), alpha=args.h_w_m2k, slope=slope,
+                        cooling=args.cooling, wheels="individual" if args.per_wheel else "grouped")
+    res = run_stop(ac, _mass(args), _speed_arg(args), cfg)
+    summary = dict(res.summary)
+    if args.history:
+        write_table(res.history, Path(args.history))
+        summary["history"] = args.history
+    rows: list[Row] = [
+        ("stop_time_s", "stop time", "s", ".2f"), ("stop_distance_m", "stop distance", "m", ".2f"),
+        ("stop_distance_ft", "stop distance", "ft", ".1f"), ("peak_temp_c", "peak heat-stack temperature", "C", ".2f"),
+        ("peak_surface_temp_c", "peak friction-surface temperature", "C", ".2f"),
+        ("peak_time_s", "time of peak", "s", ".2f"), ("mean_decel_mps2", "mean deceleration", "m/s^2", ".3f"),
+        ("max_slip", "max slip above 20 kt", "-", ".3f"), ("min_brake_mu", "lowest brake friction coefficient", "-", ".4f"),
+        ("energy_brakes_j", "energy into brakes", "J", ".4e"), ("energy_tire_slip_j", "tire slip", "J", ".4e"),
+        ("energy_drag_j", "aerodynamic drag", "J", ".4e"), ("energy_rolling_j", "rolling friction", "J", ".4e"),
+        ("energy_bearings_j", "bearings", "J", ".4e"), ("work_thrust_j", "thrust work", "J", ".4e"),
+        ("energy_potential_j", "potential energy gained", "J", ".4e"),
+        ("energy_balance_rel_error", "energy balance error", "-", ".1e"), ("wall_time_s", "solver wall time", "s", ".3f"),
+    ]
+    _emit(summary, rows, args.json, f"Dynamic stop ({args.braking}, anti-skid {'on' if args.anti_skid else 'off'}, "
+          f"{args.surface}, {args.thermal} heat stack), {ac.display_name}")
 
 
 # ----------------------------------------------------------------------------- cooling
@@ -289,6 +320,16 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--h-w-m2k", type=_num("--h-w-m2k"), default=100.0, help="combined convection+radiation coefficient")
     s.add_argument("--slope-pct", type=_num("--slope-pct"), default=0.0)
     s.add_argument("--history", default=None, help="write the time history to FILE.csv or FILE.parquet")
+    s.add_argument("--model", choices=("analytic", "dynamic"), default="analytic",
+                   help="analytic constant-deceleration solution (C11) or the full nonlinear model")
+    s.add_argument("--braking", choices=("autobrake", "max-manual"), default="autobrake",
+                   help="dynamic model: autobrake at --decel-mps2, or maximum manual braking")
+    s.add_argument("--anti-skid", action=argparse.BooleanOptionalAction, default=True)
+    s.add_argument("--surface", default="dry", help="runway surface of the parameter set (dry, wet)")
+    s.add_argument("--thermal", choices=("lumped", "1d"), default="lumped")
+    s.add_argument("--cooling", choices=("constant", "correlation"), default="constant",
+                   help="constant combined coefficient --h-w-m2k, or the disc correlation (C7) plus radiation")
+    s.add_argument("--per-wheel", action="store_true", help="integrate every wheel (default: identical wheels grouped)")
     s.set_defaults(func=cmd_stop)
 
     c = sub.add_parser("cooling", help="brake cooling time, Eq (C12)")

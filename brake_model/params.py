@@ -114,8 +114,10 @@ _SECTIONS: dict[str, list[_F]] = {
     ],
     "anti_skid": [
         _F("target_slip", "target_slip", "-", 0.05, 0.4),
+        _F("slip_band", "slip_band", "-", 0.005, 0.2),
         _F("sample_time_s", "sample_time", "s", 0.001, 0.1),
-        _F("gain_psi_per_s", "gain", "psi/s per unit slip", 1e3, 1e8, to_si=lambda x: x * PSI),
+        _F("release_factor", "release_factor", "-", 0.0, 0.99),
+        _F("reapply_rate_psi_per_s", "reapply_rate", "psi/s", 10.0, 1e6, to_si=lambda x: x * PSI),
         _F("min_speed_kt", "min_speed", "kt", 0.0, 60.0, to_si=lambda x: x * 1852.0 / 3600.0),
     ],
     "aero": [
@@ -265,12 +267,15 @@ class Actuator:
 
 @dataclass(frozen=True)
 class AntiSkid:
-    """Anti-skid: slip target [-], sample time [s], integral gain [Pa/s per unit slip], the
-    speed below which it stops modulating [m/s]."""
+    """Anti-skid: slip target and half-band [-] (release above target + band, reapply below
+    target - band), sample time [s], release factor [-] (pressure kept at a release), reapply
+    ramp [Pa/s], the speed below which it stops modulating [m/s]."""
 
     target_slip: float
+    slip_band: float
     sample_time: float
-    gain: float
+    release_factor: float
+    reapply_rate: float
     min_speed: float
 
 

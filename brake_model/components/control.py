@@ -1,0 +1,204 @@
+"""Brake controllers: the pilot's maximum manual braking, a deceleration-target autobrake, and a
+sampled anti-skid.
+
+The anti-skid is a digital controller: it decides only at its sample instants and changes the
+pressure-command schedule of its actuator between integrator segments, never inside the
+right-hand side. A zero-crossing event of the slip (checked by the integrator) only tells the
+runner at which sample instant the next decision can change anything.
+"""
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import numpy as np
+
+from ..friction import fade_mu
+from .base import Component, StateVar
+from .brake import Actuator, FrictionPair
+from .plant import AirplaneMotion, GroundLoads
+from .wheel import Wheel
+
+
+class Autobrake(Component):
+    """Deceleration-target autobrake: p_cmd = clip(p_ff + I, 0, p_max) for every brake.
+
+    Feed-forward: the brake torque that decelerates the airplane and its spinning wheels at the
+    target with no other force, p_ff = (R M k a_t - sum tau_f) / (n k_tau mu_BP(T)), with
+    k = 1 + sum I / (M R^2). The integral dI/dt = K_i (a_t - a) (with anti-windup) removes what
+    drag, thrust, rolling friction and slope add. Parameters: target a_t [m/s^2], K_i
+    [Pa/(m/s^2)/s], onset time [s].
+    """
+
+    def __init__(self, name: str, target: float, loads: GroundLoads, brakes: list[FrictionPair],
+                 wheels: list[Wheel], stacks: list[Component], p_max: float, ki: float = 2.0e6,
+                 t_on: float = 0.0) -> None:
+        super().__init__(name)
+        self.target = self.param("target", target, "m/s^2", lo=0.0, lo_open=True, hi=15.0)
+        self.ki = self.param("ki", ki, "Pa/(m/s^2)/s", lo=0.0)
+        self.t_on = t_on
+        self.loads, self.brakes, self.wheels = loads, brakes, wheels
+        self.p_max = p_max
+        self.states = (StateVar("integral", "Pa", 0.0),)
+        # it needs each stack's temperature (for mu_BP), not the friction pairs' outputs, so that
+        # an ideal actuator (p = p_cmd) can depend on it without an algebraic loop
+        self.stack_ports = [b.heat.node.ports[0] for b in brakes]  # type: ignore[union-attr]
+        self.depends_on = tuple(stacks)
+        self.p_cmd = [0.0] * len(brakes)
+        m = loads.M
+        r = sum(w.count * w.R for w in wheels) / loads.n
+        # total brake torque that decelerates airplane and wheels at the target, per real brake
+        self.torque_ff = r * (m + loads.I_over_R2) * self.target / loads.n
+        self.tau_f = sum(w.count * w.tau_f for w in wheels) / loads.n
+
+    def outputs(self, t, y):
+        if t < self.t_on:
+            self.p_cmd = [0.0] * len(self.brakes)
+            return
+        integ = y[self.offset]
+        out = []
+        for b, port in zip(self.brakes, self.stack_ports):
+            mu = max(fade_mu(port.T, b.mu0, b.Tstar, b.xi), 1e-3)
+            p = (self.torque_ff - self.tau_f) / (b.k_tau * mu) + integ
+            out.append(min(max(p, 0.0), self.p_max))
+        self.p_cmd = out
+
+    def derivatives(self, t, y, dydt):
+        if t < self.t_on:
+            return
+        err = self.target + self.loads.accel          # > 0: not decelerating enough
+        sat_hi = all(p >= self.p_max for p in self.p_cmd)
+        sat_lo = all(p <= 0.0 for p in self.p_cmd)
+        dydt[self.offset] = 0.0 if (sat_hi and err > 0) or (sat_lo and err < 0) else self.ki * err
+
+
+class AutobrakeDemand:
+    """Adapter: the autobrake's command of one brake as an actuator demand source."""
+
+    def __init__(self, autobrake: Autobrake, index: int) -> None:
+        self.ab, self.i = autobrake, index
+
+    def __call__(self, t: float) -> float:
+        return self.ab.p_cmd[self.i]
+
+
+DEEP_SKID = 0.5   #: slip above which a release dumps all the pressure [-]
+
+
+def antiskid_decision(mode: str, slip: float, p_now: float, s_hi: float, s_lo: float, release_factor: float,
+                      dumped: bool) -> tuple[str, float | None, bool]:
+    """One sampled anti-skid decision (shared by the ODE model and the co-simulation).
+
+    Returns (new mode, new pressure-limit level or None for no change, dumped). In APPLY a slip
+    above s_hi releases to release_factor * p_now (to 0 in a deep skid); in RELEASE a slip
+    below s_lo reapplies (the caller ramps the limit up); a skid deepening past DEEP_SKID
+    during a release dumps the pressure.
+    """
+    if mode == "APPLY" and slip > s_hi:
+        deep = slip > DEEP_SKID
+        return "RELEASE", (0.0 if deep else release_factor * p_now), deep
+    if mode == "RELEASE":
+        if slip < s_lo:
+            return "APPLY", None, False
+        if slip > DEEP_SKID and not dumped:
+            return "RELEASE", 0.0, True
+    return mode, None, dumped
+
+
+class AntiSkid:
+    """Sampled anti-skid of one wheel (threshold logic with hysteresis, as in Mark II-type systems).
+
+    Modes: APPLY (the pressure limit ramps up from the last release level at
+    ``reapply_rate`` [Pa/s]; no limit before the first skid) and RELEASE (the limit drops to
+    ``release_factor`` times the pressure at detection). At each sample instant
+    (``sample_time`` [s]): in APPLY, slip > target + band -> RELEASE; in RELEASE,
+    slip < target - band -> APPLY. Below ``min_speed`` [m/s] the limit is lifted.
+    """
+
+    def __init__(self, name: str, wheel: Wheel, actuator: Actuator, motion: AirplaneMotion, target_slip: float,
+                 band: float, sample_time: float, release_factor: float, reapply_rate: float, min_speed: float,
+                 v_eps: float = 1.0) -> None:
+        if not 0.0 < band < target_slip < 1.0 - band:
+            from ..errors import ParameterError
+            raise ParameterError(f"{name}.band", band, "-", f"(0, {target_slip:g})",
+                                 "slip limits reversed: target - band must stay above 0")
+        self.name, self.wheel, self.actuator, self.motion = name, wheel, actuator, motion
+        self.s_hi, self.s_lo = target_slip + band, target_slip - band
+        self.Ts, self.release_factor, self.reapply_rate = sample_time, release_factor, reapply_rate
+        self.min_speed, self.v_eps = min_speed, v_eps
+        self.mode = "APPLY"
+        self.pending: float = math.inf
+        self.DEEP_SKID = DEEP_SKID
+        self.dumped = False
+        self.active = True
+        self.cycles = 0
+
+    def slip_of(self, y: np.ndarray) -> float:
+        v = y[self.motion.offset + 1]
+        return (v - self.wheel.R * y[self.wheel.offset]) / max(v, self.v_eps)
+
+    def events(self) -> list[Callable[[float, np.ndarray], float]]:
+        """Continuous zero-crossing functions of the thresholds that matter now (slip thresholds
+        of the current mode, and the speed below which the anti-skid stops modulating)."""
+        if not self.active:
+            return []
+        thresholds = [(self.s_hi, 1.0)] if self.mode == "APPLY" else [(self.s_lo, -1.0)]
+        if self.mode == "RELEASE" and not self.dumped:
+            thresholds.append((self.DEEP_SKID, 1.0))
+        out = []
+        for thr, direction in thresholds:
+            def crossing(t: float, y: np.ndarray, thr=thr) -> float:
+                return self.slip_of(y) - thr
+            crossing.terminal = True  # type: ignore[attr-defined]
+            crossing.direction = direction  # type: ignore[attr-defined]
+            out.append(crossing)
+
+        def slow(t: float, y: np.ndarray) -> float:
+            return y[self.motion.offset + 1] - self.min_speed
+        slow.terminal = True  # type: ignore[attr-defined]
+        slow.direction = -1.0  # type: ignore[attr-defined]
+        out.append(slow)
+        return out
+
+    def on_crossing(self, t: float) -> None:
+        """The slip crossed the threshold at t: decide at the next sample instant."""
+        k = math.ceil(t / self.Ts - 1e-9)
+        self.pending = max(k * self.Ts, t)
+
+    def wants_switch(self, y: np.ndarray) -> bool:
+        """Would a decision now change the mode? (used to schedule a sampled check)"""
+        if not self.active:
+            return False
+        if y[self.motion.offset + 1] < self.min_speed:
+            return True
+        s = self.slip_of(y)
+        return (self.mode == "APPLY" and s > self.s_hi) or (self.mode == "RELEASE" and (
+            s < self.s_lo or (s > self.DEEP_SKID and not self.dumped)))
+
+    def schedule_check(self, t: float) -> None:
+        """Decide at the first sample instant at or after t (if nothing is pending already)."""
+        if self.pending == math.inf:
+            self.on_crossing(t)
+
+    def decide(self, t: float, y: np.ndarray) -> None:
+        """Sampled decision at t (between integrator segments)."""
+        self.pending = math.inf
+        v = y[self.motion.offset + 1]
+        lim = self.actuator.limit
+        if v < self.min_speed:
+            # below its minimum speed the anti-skid stops modulating: the pilot's pressure acts
+            lim.set(t, self.actuator.pmax)
+            self.mode, self.active = "APPLY", False
+            return
+        s = self.slip_of(y)
+        old = self.mode
+        self.mode, level, self.dumped = antiskid_decision(self.mode, s, self.actuator.p, self.s_hi, self.s_lo,
+                                                          self.release_factor, self.dumped)
+        if level is not None:
+            lim.set(t, level)
+            self.cycles += old == "APPLY"
+        elif old == "RELEASE" and self.mode == "APPLY":
+            lim.set(t, max(lim(t), 0.0), self.reapply_rate)
+
+    def next_time(self) -> float:
+        return self.pending

@@ -1,0 +1,181 @@
+"""Point-mass airplane on the ground roll: Eqs (2), (5), (9), (11) of Daidzic (2017).
+
+AirplaneMotion holds the states x [m] and v [m/s] (ground speed) and gives every contact its
+speed; GroundLoads computes aerodynamics in ground effect with ground spoilers (on airspeed,
+i.e. with the wind), residual thrust, rolling friction, runway slope, the normal loads of the
+nose and main gears from the weight-transfer balance (11), and the tire forces. Motion is on
+ground speed.
+
+Weight transfer (11) with the lift acting at the CG (d4 = 0) and no tail force (L_T = 0):
+    N_NG + N_MG = W cos(phi) - L
+    N_NG d1 - N_MG d2 = F_B h          (F_B the main-gear braking force, h the CG height)
+so braking loads the nose gear by F_B h / wb and unloads the mains by the same amount. With
+Burckhardt tires F_B = mu_mean N_MG, and this linear loop is solved exactly:
+    N_MG = (W cos(phi) - L) d1 / (wb + mu_mean h).
+With rigid (no-slip) tires the tire forces follow from the rolling constraint and the
+acceleration, which is solved together with them.
+"""
+from __future__ import annotations
+
+import math
+from typing import Callable, Sequence
+
+from ..units import G0
+from .base import Component, StateVar
+from .brake import FrictionPair
+from .wheel import Wheel
+
+
+class AirplaneMotion(Component):
+    """States x [m] (distance from brakes-on) and v [m/s] (ground speed)."""
+
+    def __init__(self, name: str, v0: float) -> None:
+        super().__init__(name)
+        self.states = (StateVar("x", "m", 0.0), StateVar("v", "m/s", self.param("v0", v0, "m/s", lo=0.0)))
+        self.v = v0
+        self.contacts: list = []
+        self.loads: "GroundLoads | None" = None
+
+    def outputs(self, t, y):
+        v = y[self.offset + 1]
+        self.v = v
+        for c in self.contacts:
+            c.v = v
+
+    def derivatives(self, t, y, dydt):
+        dydt[self.offset] = self.v
+        dydt[self.offset + 1] = self.loads.accel  # type: ignore[union-attr]
+
+
+class GroundLoads(Component):
+    """Forces on the airplane and normal loads of the gears (see the module docstring).
+
+    Parameters: mass [kg], wing_area [m^2], air_density [kg/m^3], headwind [m/s],
+    slope phi [rad], CL/CD clean and with spoilers [-], spoiler(t) in [0, 1],
+    thrust(t, v) [N], rolling_friction [-], wheelbase [m], main_share [-] (d1 / wb),
+    cg_height [m], v_eps [m/s] (rolling-friction regularisation near standstill).
+    """
+
+    def __init__(self, name: str, motion: AirplaneMotion, wheels: Sequence[Wheel], tires: Sequence[Component],
+                 brakes: Sequence[FrictionPair], mass: float, wing_area: float, air_density: float,
+                 headwind: float, slope: float, cl: float, cd: float, cl_spoilers: float, cd_spoilers: float,
+                 spoiler: Callable[[float], float], thrust: Callable[[float, float], float], rolling_friction: float,
+                 wheelbase: float, main_share: float, cg_height: float, aero: bool = True, v_eps: float = 0.05) -> None:
+        super().__init__(name)
+        self.M = self.param("mass", mass, "kg", lo=0.0, lo_open=True)
+        self.S = self.param("wing_area", wing_area, "m^2", lo=0.0)
+        self.rho = self.param("air_density", air_density, "kg/m^3", lo=0.0, lo_open=True)
+        self.hw = self.param("headwind", headwind, "m/s", lo=-60.0, hi=60.0)
+        self.phi = self.param("slope", slope, "rad", lo=-0.2, hi=0.2)
+        self.cl, self.cd, self.cl_sp, self.cd_sp = cl, cd, cl_spoilers, cd_spoilers
+        self.spoiler, self.thrust_fn = spoiler, thrust
+        self.mu_r = self.param("rolling_friction", rolling_friction, "-", lo=0.0, hi=0.2)
+        wb = self.param("wheelbase", wheelbase, "m", lo=0.0, lo_open=True)
+        share = self.param("main_share", main_share, "-", lo=0.5, hi=1.0)
+        self.wb, self.d1, self.d2 = wb, share * wb, (1.0 - share) * wb
+        self.h = self.param("cg_height", cg_height, "m", lo=0.0)
+        self.aero = aero
+        self.v_eps = v_eps
+        self.motion, self.wheels, self.tires, self.brakes = motion, list(wheels), list(tires), list(brakes)
+        self.rigid = all(w.rigid for w in self.wheels)
+        if not self.rigid and any(w.rigid for w in self.wheels):
+            raise ValueError("mixing rigid and slipping tires is not supported")
+        self.depends_on = (motion, *self.wheels, *self.tires, *self.brakes)
+        self.n = sum(w.count for w in self.wheels)       # real wheels
+        self.W = self.M * G0
+        self.I_over_R2 = sum(w.count * w.I / w.R ** 2 for w in self.wheels)
+        # outputs
+        self.accel = self.lift = self.drag = self.thrust = self.roll = self.gravity = 0.0
+        self.N_nose = self.N_main = self.F_brake = self.spoiler_pos = 0.0
+        self.airspeed = 0.0
+
+    def outputs(self, t, y):
+        v = self.motion.v
+        va = v + self.hw
+        lam = self.spoiler(t)
+        self.spoiler_pos = lam
+        if self.aero:
+            q = 0.5 * self.rho * va * abs(va) * self.S
+            cl = self.cl + lam * (self.cl_sp - self.cl)
+            cd = self.cd + lam * (self.cd_sp - self.cd)
+            self.lift, self.drag = q * cl, q * cd
+        else:
+            self.lift = self.drag = 0.0
+        self.airspeed = va
+        self.thrust = self.thrust_fn(t, va)
+        weight_n = self.W * math.cos(self.phi) - self.lift
+        if weight_n < 0.0:
+            weight_n = 0.0
+        self.gravity = self.W * math.sin(self.phi)
+        sgn = v / math.sqrt(v * v + self.v_eps * self.v_eps)
+        self.roll = self.mu_r * weight_n * sgn
+        other = self.thrust - self.drag - self.roll - self.gravity
+        if self.rigid:
+            # rolling constraint w = v/R: F_i = (tau_B,i + tau_f,i)/R + I a / R^2
+            f0 = 0.0
+            for w, b in zip(self.wheels, self.brakes):
+                f0 += w.count * (-b.flange.tau + w.bearing_torque_now) / w.R
+            a = (other - f0) / (self.M + self.I_over_R2)
+            self.accel = a
+            fb = 0.0
+            for w, b in zip(self.wheels, self.brakes):
+                f = (-b.flange.tau + w.bearing_torque_now) / w.R + w.I * a / w.R ** 2
+                w.contact.F = f
+                fb += w.count * f
+            self.F_brake = fb
+            self.N_main = max((weight_n * self.d1 - fb * self.h) / self.wb, 0.0)
+            self.N_nose = weight_n - self.N_main
+            for w in self.wheels:
+                w.contact.N = self.N_main / self.n
+                w.contact.mu = w.contact.F / w.contact.N if w.contact.N > 0 else 0.0
+            return
+        mu_mean = sum(tr.wheel.count * tr.contact.mu for tr in self.tires) / self.n
+        n_main = weight_n * self.d1 / (self.wb + mu_mean * self.h)
+        if n_main > weight_n:      # a driving (negative) mean mu cannot lift the nose off here
+            n_main = weight_n
+        self.N_main = n_main
+        self.N_nose = weight_n - n_main
+        fb = 0.0
+        per = n_main / self.n
+        for tr in self.tires:
+            tr.contact.N = per
+            tr.contact.F = tr.contact.mu * per
+            fb += tr.wheel.count * tr.contact.F
+        self.F_brake = fb
+        self.accel = (other - fb) / self.M
+
+
+class EnergyBooks(Component):
+    """Integrates every energy term from its own power, over the same steps as the motion.
+
+    States [J]: brakes (sum tau_B w into the heat stacks), tire_slip (sum F (v - R w)),
+    drag (D v), rolling (F_roll v), bearings (sum tau_f w), thrust_work (T v), potential
+    (M g sin(phi) v, positive climbing), cooling (heat lost by the stacks to ambient).
+    """
+
+    NAMES = ("brakes", "tire_slip", "drag", "rolling", "bearings", "thrust_work", "potential", "cooling")
+
+    def __init__(self, name: str, loads: GroundLoads, coolers: Sequence[Component]) -> None:
+        super().__init__(name)
+        self.loads = loads
+        self.coolers = [(c, getattr(c, "count", 1)) for c in coolers]
+        self.states = tuple(StateVar(n, "J", 0.0) for n in self.NAMES)
+        self.depends_on = (loads, *[c for c, _ in self.coolers])
+
+    def derivatives(self, t, y, dydt):
+        L = self.loads
+        v = L.motion.v
+        o = self.offset
+        brakes = slip = bearings = 0.0
+        for w, b in zip(L.wheels, L.brakes):
+            brakes += w.count * b.power
+            slip += w.count * w.contact.F * (v - w.R * w.w)
+            bearings += w.count * w.bearing_torque_now * w.w
+        dydt[o] = brakes
+        dydt[o + 1] = slip
+        dydt[o + 2] = L.drag * v
+        dydt[o + 3] = L.roll * v
+        dydt[o + 4] = bearings
+        dydt[o + 5] = L.thrust * v
+        dydt[o + 6] = L.gravity * v
+        dydt[o + 7] = sum(k * c.heat.Q_flow for c, k in self.coolers)

@@ -1,0 +1,494 @@
+"""The paper's full nonlinear ground-roll model, assembled from components and solved with
+``scipy.integrate.solve_ivp`` (a stiff method, events): coupled motion (2)-(9) with tire slip,
+weight transfer (11), wheel spin, the thermal ODE (C4) or 1-D conduction coupled to the motion,
+fade (B4), actuator, sampled anti-skid and autobrake.
+
+The integration runs in segments: a segment ends at a breakpoint of a command schedule (dead
+time, spoiler deployment) or when the slip of a wheel crosses an anti-skid threshold; the
+anti-skid then decides at its next sample instant, between segments. Nothing in the right-hand
+side changes discontinuously inside a segment.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from scipy.integrate import solve_ivp
+
+from . import atmosphere
+from ._checks import check, check_choice
+from .components.base import System, connect
+from .components.brake import Actuator, CommandSchedule, FrictionPair
+from .components.control import AntiSkid, Autobrake, AutobrakeDemand
+from .components.plant import AirplaneMotion, EnergyBooks, GroundLoads
+from .components.thermal import ConductionHeatStack, Convection, LumpedHeatStack, Radiation
+from .components.wheel import BurckhardtTire, RigidTire, Wheel
+from .errors import ParameterError, SolverError
+from .params import AircraftParameters
+from .thermal import disc_convection_coefficient
+from .tire import fit_burckhardt
+from .units import FT, KT, ZERO_C
+
+
+@dataclass(frozen=True)
+class DynamicConfig:
+    """Options of a dynamic stop (SI). Defaults: the paper's Figure 7 thermal conditions with the
+    full physics switched on (aerodynamics with spoilers, rolling friction, idle residual thrust
+    of the operating engine, Burckhardt tires, actuator dynamics, anti-skid).
+
+    braking : "max-manual" (full pedal) or "autobrake" (deceleration target ``decel`` [m/s^2])
+    thermal : "lumped" (C4) or "1d" (conduction through the disc thickness, ``nodes`` nodes)
+    cooling : "constant" (``alpha`` is the combined convection + radiation coefficient, as in the
+              paper) or "correlation" (disc correlation C7 with speed, plus radiation)
+    tire : "burckhardt" (slip) or "rigid" (no slip, the analytic limit)
+    actuator : "dynamic" (dead time, lag, rate limit) or "ideal"
+    thrust : "engine-failure" ((n_e - 1) engines at idle, Eq 9), "all-idle" or "none"
+    """
+
+    braking: str = "max-manual"
+    decel: float = 5.6
+    anti_skid: bool = True
+    surface: str = "dry"
+    thermal: str = "lumped"
+    nodes: int = 8
+    wear: float = 0.0
+    initial_temp: float = 400.0
+    ambient: float = 350.0
+    alpha: float = 100.0
+    cooling: str = "constant"
+    tire: str = "burckhardt"
+    actuator: str = "dynamic"
+    aero: bool = True
+    spoilers: bool = True
+    rolling: bool = True
+    bearings: bool = True
+    thrust: str = "engine-failure"
+    pressure_altitude: float = 0.0
+    oat: float | None = None
+    headwind: float = 0.0
+    slope: float = 0.0
+    peak_mu: float | None = None          #: override the surface's peak friction [-]
+    speed_decay: float | None = None      #: override the surface's C4 [s/m]
+    wheel_inertia: float | None = None    #: override the wheel inertia [kg m^2]
+    pedal_time: float = 0.4               #: time the pilot takes to apply full pedal [s]
+    wheels: str = "grouped"               #: "grouped": identical wheels as one group; "individual"
+    t_max: float = 120.0
+    stop_speed: float = 0.5 * KT
+    rtol: float = 1e-6
+    method: str = "LSODA"
+
+    def validated(self) -> "DynamicConfig":
+        check_choice("braking", self.braking, ("max-manual", "autobrake"))
+        check_choice("thermal", self.thermal, ("lumped", "1d"))
+        check_choice("cooling", self.cooling, ("constant", "correlation"))
+        check_choice("tire", self.tire, ("burckhardt", "rigid"))
+        check_choice("actuator", self.actuator, ("dynamic", "ideal"))
+        check_choice("thrust", self.thrust, ("engine-failure", "all-idle", "none"))
+        check_choice("method", self.method, ("BDF", "Radau", "LSODA"))
+        check_choice("wheels", self.wheels, ("grouped", "individual"))
+        check("pedal_time", self.pedal_time, "s", lo=0.0, hi=5.0)
+        check("decel", self.decel, "m/s^2", lo=0.0, hi=15.0, lo_open=True)
+        check("wear", self.wear, "-", lo=0.0, hi=1.0)
+        check("initial_temp", self.initial_temp, "K", lo=0.0, lo_open=True, why="below absolute zero")
+        check("ambient", self.ambient, "K", lo=0.0, lo_open=True, why="below absolute zero")
+        check("alpha", self.alpha, "W/(m^2 K)", lo=0.0, hi=10_000.0)
+        check("t_max", self.t_max, "s", lo=0.0, lo_open=True)
+        check("stop_speed", self.stop_speed, "m/s", lo=0.0, lo_open=True)
+        check("rtol", self.rtol, "-", lo=1e-12, hi=1e-2)
+        return self
+
+
+@dataclass
+class StopModel:
+    """An assembled stop: the System and handles to its parts."""
+
+    ac: AircraftParameters
+    config: DynamicConfig
+    mass: float
+    v0: float
+    system: System
+    motion: AirplaneMotion
+    loads: GroundLoads
+    wheels: list[Wheel]
+    tires: list[Any]
+    brakes: list[FrictionPair]
+    actuators: list[Actuator]
+    stacks: list[Any]
+    books: EnergyBooks
+    antiskids: list[AntiSkid] = field(default_factory=list)
+    autobrake: Autobrake | None = None
+    spoiler_time: float = 0.0
+    sigma: float = 1.0
+
+
+def build_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicConfig | None = None) -> StopModel:
+    """Assemble the components of a stop from ground speed ``v0`` [m/s] at ``mass`` [kg]."""
+    cfg = (config or DynamicConfig()).validated()
+    ac.require("heat_stack", "friction", "tire", "wheel", "actuator", "aero", "engines")
+    if cfg.anti_skid:
+        ac.require("anti_skid")
+    a = ac.airplane
+    if a.wheelbase is None or a.main_gear_static_share is None or a.cg_height is None:
+        raise ParameterError("aircraft", ac.label, "-", "a set with wheelbase, main_gear_static_share, cg_height")
+    m = check("mass", mass, "kg", lo=0.0, lo_open=True)
+    if m > 1.5 * a.mstow:
+        raise ParameterError("mass", m, "kg", f"(0, {1.5 * a.mstow:g}]", f"more than 1.5 x the MSTOW of {ac.label}")
+    v0 = check("v0", v0, "m/s", lo=0.0, hi=150.0, lo_open=True)
+    hs, fr, ti, wh, act, aero, eng = ac.heat_stack, ac.friction, ac.tire, ac.wheel, ac.actuator, ac.aero, ac.engines
+    assert hs and fr and ti and wh and act and aero and eng
+    rho = float(atmosphere.density(cfg.pressure_altitude, cfg.oat))
+    sigma = rho / atmosphere.RHO0
+    surf = ti.surface(cfg.surface)
+    peak_mu = surf.peak_mu if cfg.peak_mu is None else check("peak_mu", cfg.peak_mu, "-", lo=0.0, lo_open=True)
+    decay = surf.speed_decay if cfg.speed_decay is None else check("speed_decay", cfg.speed_decay, "s/m", lo=0.0)
+    inertia = wh.inertia if cfg.wheel_inertia is None else cfg.wheel_inertia
+    curve = fit_burckhardt(ti.peak_slip, ti.sliding_ratio)
+    n_brakes = a.braked_wheels
+    # In the point-mass plant every braked wheel sees the same speed and load, so identical
+    # wheels evolve identically: "grouped" integrates one wheel and counts it n times (exact).
+    n, count = (1, n_brakes) if cfg.wheels == "grouped" else (n_brakes, 1)
+    cap = hs.heat_capacity(cfg.wear) / n_brakes
+    area = hs.area(cfg.wear) / n_brakes
+    motion = AirplaneMotion("airplane", v0)
+    wheels, tires, brakes, acts, stacks, coolers, comps = [], [], [], [], [], [], []
+    for i in range(n):
+        actuator = Actuator(f"actuator{i}", act.dead_time if cfg.actuator == "dynamic" else 0.0, act.time_constant,
+                            act.max_rate, fr.max_pressure, ideal=cfg.actuator == "ideal")
+        wheel = Wheel(f"wheel{i}", inertia, wh.bearing_torque if cfg.bearings else 0.0, ti.dynamic_radius, v0,
+                      rigid=cfg.tire == "rigid", count=count)
+        tire = RigidTire(f"tire{i}", wheel) if cfg.tire == "rigid" else \
+            BurckhardtTire(f"tire{i}", curve, peak_mu, decay, wheel)
+        if cfg.thermal == "lumped":
+            stack: Any = LumpedHeatStack(f"stack{i}", cap, cfg.initial_temp)
+        else:
+            if hs.form != "discs" or hs.conductivity is None:
+                raise ParameterError("thermal", "1d", "-", "lumped", "the 1-D stack needs the disc geometry")
+            stack = ConductionHeatStack(f"stack{i}", hs.discs_per_brake, hs.disc_radius, hs.thickness(cfg.wear),
+                                        hs.density, hs.specific_heat, hs.conductivity, cfg.initial_temp, cfg.nodes)
+        fric = FrictionPair(f"brake{i}", fr.rotors_per_brake, fr.friction_radius, fr.piston_area, fr.mu_cold,
+                            fr.fade_onset_temp, fr.fade_coefficient, actuator)
+        fric.flange = wheel.flange
+        if cfg.cooling == "constant":
+            conv = Convection(f"cooling{i}", area, cfg.ambient, cfg.alpha)
+            ports = [stack.heat, fric.heat, conv.heat]
+            cool = [conv]
+        else:
+            diameter = 2.0 * hs.disc_radius
+            conv = Convection(f"convection{i}", area, cfg.ambient,
+                              lambda v, d=diameter: float(disc_convection_coefficient(abs(v), d, rho)) + 5.0,
+                              speed_source=motion)
+            rad = Radiation(f"radiation{i}", area, hs.emissivity or 0.0, cfg.ambient)
+            ports = [stack.heat, fric.heat, conv.heat, rad.heat]
+            cool = [conv, rad]
+        connect(*ports)            # the capacity's port first: it closes the node balance
+        for c in cool:
+            c.depends_on = tuple(c.depends_on) + (stack,)
+            c.count = count  # type: ignore[attr-defined]
+        fric.attach(wheel, stack)
+        wheels.append(wheel), tires.append(tire), brakes.append(fric), acts.append(actuator), stacks.append(stack)
+        coolers.extend(cool)
+        comps += [actuator, wheel, tire, stack, fric, *cool]
+    motion.contacts = [w.contact for w in wheels]
+    n_op = {"engine-failure": eng_count(ac) - 1, "all-idle": eng_count(ac), "none": 0}[cfg.thrust]
+    thrust_n = n_op * eng.idle_thrust_fraction * sigma * eng.max_thrust_per_engine
+    spoiler_time = aero.spoiler_time if cfg.spoilers else 0.0
+
+    def spoiler(t: float, on=cfg.spoilers, ts=aero.spoiler_time) -> float:
+        if not on:
+            return 0.0
+        return 1.0 if ts <= 0.0 or t >= ts else t / ts
+
+    loads = GroundLoads("loads", motion, wheels, tires, brakes, m, aero.wing_area, rho, cfg.headwind, cfg.slope,
+                        aero.cl_ground, aero.cd_ground, aero.cl_spoilers, aero.cd_spoilers, spoiler,
+                        lambda t, va: thrust_n, aero.rolling_friction if cfg.rolling else 0.0, a.wheelbase,
+                        a.main_gear_static_share, a.cg_height, aero=cfg.aero)
+    motion.loads = loads
+    books = EnergyBooks("energy", loads, coolers)
+    autobrake = None
+    if cfg.braking == "autobrake":
+        autobrake = Autobrake("autobrake", cfg.decel, loads, brakes, wheels, stacks, fr.max_pressure)
+        for i, actuator in enumerate(acts):
+            actuator.demand = AutobrakeDemand(autobrake, i)
+            actuator.depends_on = (autobrake,)
+        comps.append(autobrake)
+    else:
+        for actuator in acts:
+            sched = CommandSchedule(0.0, fr.max_pressure)
+            if cfg.pedal_time > 0.0:
+                sched.set(0.0, 0.0, fr.max_pressure / cfg.pedal_time)   # a ramp, capped at p_max
+            else:
+                sched.set(0.0, fr.max_pressure)
+            actuator.demand = sched
+    system = System([motion, *comps, loads, books])
+    model = StopModel(ac, cfg, m, v0, system, motion, loads, wheels, tires, brakes, acts, stacks, books,
+                      autobrake=autobrake, spoiler_time=spoiler_time, sigma=sigma)
+    if cfg.anti_skid and cfg.tire == "burckhardt":
+        ask = ac.anti_skid
+        assert ask is not None
+        model.antiskids = [AntiSkid(f"antiskid{i}", w, act_, motion, ask.target_slip, ask.slip_band,
+                                    ask.sample_time, ask.release_factor, ask.reapply_rate, ask.min_speed)
+                           for i, (w, act_) in enumerate(zip(wheels, acts))]
+    return model
+
+
+def eng_count(ac: AircraftParameters) -> int:
+    return ac.airplane.engines
+
+
+@dataclass
+class StopResult:
+    """Result of a dynamic stop: time history (DataFrame, unit-suffixed columns), summary (dict)."""
+
+    history: pd.DataFrame
+    summary: dict[str, Any]
+    model: StopModel
+    t: np.ndarray
+    y: np.ndarray
+
+
+def _sparsity(system: System, t: float, y: np.ndarray) -> np.ndarray:
+    """Jacobian sparsity pattern found by perturbing each state (a few random probes)."""
+    rng = np.random.default_rng(0)
+    pattern = np.zeros((system.n, system.n), dtype=bool)
+    for _ in range(2):
+        y1 = y * (1.0 + 1e-3 * rng.standard_normal(system.n)) + 1e-3 * rng.standard_normal(system.n)
+        f1 = system.rhs(t, y1)
+        for j in range(system.n):
+            yp = y1.copy()
+            yp[j] += 1e-6 * max(1.0, abs(y1[j]))
+            pattern[:, j] |= system.rhs(t, yp) != f1
+    return pattern
+
+
+def simulate_stop(model: StopModel) -> StopResult:
+    """Integrate a stop to standstill (ground speed below ``config.stop_speed``)."""
+    cfg, sysm = model.config, model.system
+    y = sysm.y0()
+    t = 0.0
+    iv = sysm.index["airplane.v"]
+    ts_all, ys_all = [np.array([0.0])], [y[:, None]]
+    sparsity = _sparsity(sysm, 0.0, y) if cfg.method in ("BDF", "Radau") else None
+    atol = np.full(sysm.n, 1e-6)
+    for name, i in sysm.index.items():
+        if name.startswith("energy."):
+            atol[i] = 10.0            # J: these terms are of order 1e8
+        elif name.endswith(".p"):
+            atol[i] = 10.0            # Pa
+        elif name.endswith("integral"):
+            atol[i] = 10.0
+
+    def stop_event(tt: float, yy: np.ndarray) -> float:
+        return yy[iv] - cfg.stop_speed
+    stop_event.terminal = True  # type: ignore[attr-defined]
+    stop_event.direction = -1.0  # type: ignore[attr-defined]
+
+    wall0 = time.perf_counter()
+    sysm.n_rhs = 0
+    stopped = False
+    n_seg = 0
+    while t < cfg.t_max and not stopped:
+        t_next = cfg.t_max
+        if model.spoiler_time > t:
+            t_next = min(t_next, model.spoiler_time)
+        for act in model.actuators:
+            t_next = min(t_next, act.next_breakpoint(t))
+        for a in model.antiskids:
+            t_next = min(t_next, a.next_time())
+        if t_next <= t + 1e-12:
+            t_next = t + 1e-9
+        # a controller already waiting for its sample instant needs no crossing event; one that sits
+        # on a threshold now (identical wheels cross together) has crossed: check it at the sample
+        for a in model.antiskids:
+            if a.next_time() == math.inf and any(abs(fn(t, y)) < 1e-9 for fn in a.events()):
+                a.schedule_check(t)
+        watching = [a for a in model.antiskids if a.next_time() == math.inf]
+        ev_owner: list[AntiSkid] = []
+        events: list[Any] = [stop_event]
+        for a in watching:
+            for fn in a.events():
+                events.append(fn)
+                ev_owner.append(a)
+        opts = {"jac_sparsity": sparsity} if sparsity is not None else {}
+        try:
+            sol = solve_ivp(sysm.rhs, (t, t_next), y, method=cfg.method, events=events, rtol=cfg.rtol, atol=atol,
+                            **opts)
+        except ValueError:
+            # LSODA's interpolant can miss a crossing's bracket by round-off; BDF's does not
+            sol = solve_ivp(sysm.rhs, (t, t_next), y, method="BDF", events=events, rtol=cfg.rtol, atol=atol)
+        n_seg += 1
+        if sol.status == -1:
+            raise SolverError(f"solve_ivp ({cfg.method}) failed: {sol.message}", float(sol.t[-1]))
+        if not np.all(np.isfinite(sol.y)):
+            raise SolverError("the solution became non-finite", float(sol.t[-1]))
+        ts_all.append(sol.t[1:])
+        ys_all.append(sol.y[:, 1:])
+        t, y = float(sol.t[-1]), sol.y[:, -1].copy()
+        if sol.status == 1:
+            if sol.t_events[0].size:
+                stopped = True
+                break
+            for a, te in zip(ev_owner, sol.t_events[1:]):
+                if te.size:
+                    a.schedule_check(float(te[0]))
+        # identical wheels cross together, and the solver stops at the first event only: any
+        # controller whose condition already calls for a switch gets a sampled check too
+        for a in model.antiskids:
+            if a.wants_switch(y):
+                a.schedule_check(t)
+        sysm.rhs(t, y)      # refresh the outputs (actuator pressure) at t before deciding
+        for a in model.antiskids:
+            if a.next_time() <= t + 1e-12:
+                a.decide(t, y)
+    wall = time.perf_counter() - wall0
+    if not stopped:
+        raise SolverError(f"the airplane did not stop within t_max = {cfg.t_max:g} s "
+                          f"(ground speed {y[iv]:.2f} m/s)", t)
+    T = np.concatenate(ts_all)
+    Y = np.concatenate(ys_all, axis=1)
+    hist = _history(model, T, Y)
+    summary = _summary(model, T, Y, hist)
+    summary.update(wall_time_s=wall, rhs_evaluations=sysm.n_rhs, segments=n_seg,
+                   anti_skid_cycles=[a.cycles for a in model.antiskids])
+    return StopResult(hist, summary, model, T, Y)
+
+
+def _history(model: StopModel, T: np.ndarray, Y: np.ndarray) -> pd.DataFrame:
+    """Re-evaluate every output at the solver's steps (the schedules keep their past)."""
+    sysm, L = model.system, model.loads
+    n = len(model.wheels)
+    cols: dict[str, list[float]] = {k: [] for k in (
+        "time_s", "position_m", "ground_speed_mps", "ground_speed_kt", "airspeed_mps", "decel_mps2", "thrust_n",
+        "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_main_n", "braking_force_n")}
+    for i in range(n):
+        for k in ("normal_load", "braking_force", "slip", "wheel_speed_radps", "pressure_pa", "pressure_cmd_pa",
+                  "brake_mu", "brake_temp_k", "surface_temp_k", "tire_mu"):
+            cols[f"{k}_{i}" if not k.endswith(("_radps", "_pa", "_k")) else k.replace("_radps", f"_{i}_radps")
+                 .replace("_cmd_pa", f"_cmd_{i}_pa").replace("pressure_pa", f"pressure_{i}_pa")
+                 .replace("temp_k", f"temp_{i}_k")] = []
+    for j, tt in enumerate(T):
+        yy = Y[:, j]
+        sysm.rhs(float(tt), yy)
+        cols["time_s"].append(tt)
+        cols["position_m"].append(yy[model.motion.offset])
+        v = model.motion.v
+        cols["ground_speed_mps"].append(v)
+        cols["ground_speed_kt"].append(v / KT)
+        cols["airspeed_mps"].append(L.airspeed)
+        cols["decel_mps2"].append(-L.accel)
+        cols["thrust_n"].append(L.thrust)
+        cols["drag_n"].append(L.drag)
+        cols["lift_n"].append(L.lift)
+        cols["spoiler_pos"].append(L.spoiler_pos)
+        cols["normal_load_nose_n"].append(L.N_nose)
+        cols["normal_load_main_n"].append(L.N_main)
+        cols["braking_force_n"].append(L.F_brake)
+        for i, (w, tr, b, a, s) in enumerate(zip(model.wheels, model.tires, model.brakes, model.actuators, model.stacks)):
+            cols[f"normal_load_{i}"].append(w.contact.N)
+            cols[f"braking_force_{i}"].append(w.contact.F)
+            cols[f"slip_{i}"].append(tr.slip if not w.rigid else 0.0)
+            cols[f"wheel_speed_{i}_radps"].append(w.w)
+            cols[f"pressure_{i}_pa"].append(a.p)
+            cols[f"pressure_cmd_{i}_pa"].append(a.command_at(float(tt)))
+            cols[f"brake_mu_{i}"].append(b.mu)
+            cols[f"brake_temp_{i}_k"].append(s.bulk_T)
+            cols[f"surface_temp_{i}_k"].append(s.surface_T)
+            cols[f"tire_mu_{i}"].append(w.contact.mu)
+    df = pd.DataFrame(cols)
+    # unit suffixes for the per-wheel columns
+    ren = {}
+    for i in range(n):
+        ren.update({f"normal_load_{i}": f"normal_load_{i}_n", f"braking_force_{i}": f"braking_force_{i}_n",
+                    f"brake_mu_{i}": f"brake_mu_{i}", f"tire_mu_{i}": f"tire_mu_{i}"})
+    df = df.rename(columns=ren)
+    for i in range(n):
+        df[f"brake_temp_{i}_c"] = df.pop(f"brake_temp_{i}_k") - ZERO_C
+        df[f"surface_temp_{i}_c"] = df.pop(f"surface_temp_{i}_k") - ZERO_C
+        df[f"pressure_{i}_psi"] = df[f"pressure_{i}_pa"] / 6894.757293168361
+    for k, idx in model.system.index.items():
+        if k.startswith("energy."):
+            df[f"energy_{k.split('.')[1]}_j"] = Y[idx]
+    return df
+
+
+def _summary(model: StopModel, T: np.ndarray, Y: np.ndarray, h: pd.DataFrame) -> dict[str, Any]:
+    idx, cfg = model.system.index, model.config
+    e = {k.split(".")[1]: float(Y[i, -1]) for k, i in idx.items() if k.startswith("energy.")}
+    n = len(model.wheels)
+    w0 = np.array([model.v0 / w.R for w in model.wheels])
+    w_end = np.array([h[f"wheel_speed_{i}_radps"].iloc[-1] for i in range(n)])
+    inertias = np.array([w.count * w.I for w in model.wheels])
+    v_end = float(h["ground_speed_mps"].iloc[-1])
+    ke0 = 0.5 * model.mass * model.v0 ** 2 + 0.5 * float(inertias @ w0 ** 2)
+    ke1 = 0.5 * model.mass * v_end ** 2 + 0.5 * float(inertias @ w_end ** 2)
+    dissipated = (e["brakes"] + e["tire_slip"] + e["drag"] + e["rolling"] + e["bearings"] - e["thrust_work"]
+                  + e["potential"])
+    balance = abs((ke0 - ke1) - dissipated) / ke0
+    bulk = np.column_stack([h[f"brake_temp_{i}_c"] for i in range(n)])
+    surf = np.column_stack([h[f"surface_temp_{i}_c"] for i in range(n)])
+    hottest = int(np.argmax(bulk.max(axis=0)))
+    j_peak = int(np.argmax(bulk[:, hottest]))
+    stored = sum(w.count * s.C * (bulk[-1, i] - bulk[0, i])
+                 for i, (s, w) in enumerate(zip(model.stacks, model.wheels)))
+    thermal_err = abs(stored + e["cooling"] - e["brakes"]) / max(e["brakes"], 1.0)
+    fast = h["ground_speed_kt"] > 20.0
+    slips = np.column_stack([h[f"slip_{i}"] for i in range(n)])
+    t_stop = float(T[-1])
+    dist = float(h["position_m"].iloc[-1])
+    out: dict[str, Any] = {
+        "aircraft": model.ac.label, "model": "dynamic", "braking": cfg.braking, "anti_skid": bool(model.antiskids),
+        "surface": cfg.surface, "thermal": cfg.thermal, "tire": cfg.tire,
+        "stop_time_s": t_stop, "stop_distance_m": dist, "stop_distance_ft": dist / FT,
+        "peak_temp_c": float(bulk[j_peak, hottest]), "peak_time_s": float(T[j_peak]),
+        "temp_rise_c": float(bulk[j_peak, hottest] - bulk[0, hottest]),
+        "brake_energy_j": e["brakes"],
+        "brake_energy_per_brake_j": [float(x) for x in _per_brake_energy(model, h)],
+        "energy_brakes_j": e["brakes"], "energy_tire_slip_j": e["tire_slip"], "energy_drag_j": e["drag"],
+        "energy_rolling_j": e["rolling"], "energy_bearings_j": e["bearings"], "work_thrust_j": e["thrust_work"],
+        "energy_potential_j": e["potential"], "energy_cooling_j": e["cooling"], "initial_kinetic_energy_j": ke0,
+        "energy_balance_rel_error": balance, "thermal_balance_rel_error": thermal_err,
+        "max_slip": float(slips[fast.to_numpy()].max()) if fast.any() else 0.0,
+        "max_slip_all": float(slips.max()),
+        "mean_decel_mps2": model.v0 / t_stop,
+        "peak_surface_temp_c": float(surf.max()) if cfg.thermal == "1d" else None,
+        "min_brake_mu": float(np.min([h[f"brake_mu_{i}"].min() for i in range(n)])),
+        "initial_speed_mps": model.v0,
+        "main_gear_share_static": model.ac.airplane.main_gear_static_share,
+    }
+    return out
+
+
+def _per_brake_energy(model: StopModel, h: pd.DataFrame) -> list[float]:
+    """Friction energy of each real brake [J]: its stack's stored heat plus its cooling loss,
+    (grouped wheels repeat their group's value)."""
+    t = h["time_s"].to_numpy()
+    out: list[float] = []
+    for i, (s, w) in enumerate(zip(model.stacks, model.wheels)):
+        temp = h[f"brake_temp_{i}_c"].to_numpy()
+        surf = h[f"surface_temp_{i}_c"].to_numpy()
+        area = model.system.components  # noqa: F841 (documentation: cooling acts on the surface)
+        cool = 0.0
+        for c in model.books.coolers:
+            comp = c[0]
+            if comp.heat.node is s.heat.node:
+                q = _cooling_power(comp, surf + ZERO_C)
+                cool += float(np.trapezoid(q, t))
+        out += [s.C * (temp[-1] - temp[0]) + cool] * w.count
+    return out
+
+
+def _cooling_power(comp: Any, temp_k: np.ndarray) -> np.ndarray:
+    from .units import SIGMA_SB
+    if hasattr(comp, "eps"):
+        return comp.eps * SIGMA_SB * comp.A * (temp_k ** 4 - comp.Tinf ** 4)
+    if comp.const:
+        return comp.alpha * comp.A * (temp_k - comp.Tinf)
+    return np.zeros_like(temp_k)  # speed-dependent convection: not re-evaluated here
+
+
+def run_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicConfig | None = None) -> StopResult:
+    """Build and simulate a dynamic stop (see :class:`DynamicConfig`)."""
+    return simulate_stop(build_stop(ac, mass, v0, config))

@@ -1,0 +1,44 @@
+"""Benchmark: (1) a dynamic stop from 170 kt (max-manual braking, anti-skid, about 16 s
+simulated) against real time, target >= 200x; (2) one co-simulation step of one main gear (two
+wheels with brakes, anti-skid, heat stack) at 120 Hz, target < 20 us. Prints the measured
+figures and their ratios to the targets, each measured in this one run."""
+from __future__ import annotations
+
+import time
+
+from brake_model.cosim import GearBrakes
+from brake_model.dynamic import DynamicConfig, run_stop
+from brake_model.params import load_aircraft
+from brake_model.units import G0, KT
+
+
+def main() -> None:
+    ac = load_aircraft("B737-400")
+    for label, cfg in (("max-manual, anti-skid", DynamicConfig(braking="max-manual")),
+                       ("autobrake 5.6 m/s^2", DynamicConfig(braking="autobrake")),
+                       ("max-manual, no anti-skid", DynamicConfig(braking="max-manual", anti_skid=False))):
+        best = None
+        for _ in range(3):
+            r = run_stop(ac, 68_000.0, 170 * KT, cfg)
+            w = r.summary["wall_time_s"]
+            best = w if best is None or w < best else best
+        sim = r.summary["stop_time_s"]
+        print(f"dynamic stop ({label}): {sim:.2f} s simulated in {best:.3f} s wall -> {sim / best:,.0f}x real time "
+              f"(target 200x: {'OK' if sim / best >= 200 else 'NOT MET'}); {r.summary['rhs_evaluations']} RHS, "
+              f"{r.summary['segments']} segments")
+    dt = 1 / 120
+    g = GearBrakes(ac, dt, 80.0)
+    n = 20_000
+    load = 0.91 * 68_000 * G0 / 2
+    t0 = time.perf_counter()
+    v = 80.0
+    for k in range(n):
+        f = g.step(v, load, 2.0e7)
+        v = max(v - 2 * f / 68_000 * dt, 5.0)
+    per = (time.perf_counter() - t0) / n * 1e6
+    print(f"co-simulation step of one gear (2 wheels): {per:.2f} us (target 20 us: {'OK' if per < 20 else 'NOT MET'}; "
+          f"ratio {per / 20:.2f})")
+
+
+if __name__ == "__main__":
+    main()

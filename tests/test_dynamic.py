@@ -1,0 +1,192 @@
+"""The Modelica-style component model and the full nonlinear ground roll (issue 3)."""
+import math
+
+import numpy as np
+import pytest
+
+from brake_model.analytic import stop_for
+from brake_model.components.base import HeatPort, System, connect
+from brake_model.components.control import AntiSkid
+from brake_model.components.thermal import Convection, LumpedHeatStack
+from brake_model.components.wheel import Wheel
+from brake_model.cosim import GearBrakes
+from brake_model.dynamic import DynamicConfig, build_stop, run_stop
+from brake_model.errors import ParameterError, SolverError
+from brake_model.units import G0, KT, ZERO_C
+
+V0 = 87.51
+LIMIT = dict(braking="autobrake", tire="rigid", actuator="ideal", aero=False, rolling=False, bearings=False,
+             thrust="none", spoilers=False, anti_skid=False)
+
+
+def k_inertia(ac, k=1.005, mass=68_000.0):
+    """Wheel inertia that makes the model's added mass 1 + 4 I / (M R^2) equal the paper's k."""
+    return (k - 1.0) * mass * ac.tire.dynamic_radius ** 2 / ac.airplane.braked_wheels
+
+
+@pytest.fixture(scope="module")
+def manual(b737):
+    return run_stop(b737, 68_000.0, V0, DynamicConfig(braking="max-manual"))
+
+
+@pytest.fixture(scope="module")
+def locked(b737):
+    return run_stop(b737, 68_000.0, V0, DynamicConfig(braking="max-manual", anti_skid=False))
+
+
+def test_constant_deceleration_limit(b737):
+    """Autobrake at 5.6 m/s^2, no slip, no other force: the analytic solution (C11), Eq (22)."""
+    res = run_stop(b737, 68_000.0, V0, DynamicConfig(wheel_inertia=k_inertia(b737), **LIMIT))
+    ana = stop_for(b737, 68_000.0, V0, 5.6).stop
+    s = res.summary
+    # the run ends at 0.5 kt; the remaining distance at 5.6 m/s^2 is (0.5 kt)^2 / (2 a)
+    tail = (0.5 * KT) ** 2 / (2 * 5.6)
+    assert s["stop_distance_m"] + tail == pytest.approx(ana.stop_distance, abs=0.1)
+    assert s["peak_temp_c"] + ZERO_C == pytest.approx(ana.peak_temperature, abs=0.5)
+    # constant deceleration, except in the last ~0.1 s where the Coulomb-friction regularisation
+    # of the brake at w -> 0 (w_eps = 0.05 rad/s) softens the torque
+    h = res.history
+    assert np.allclose(h.loc[h["ground_speed_kt"] > 20.0, "decel_mps2"], 5.6, atol=1e-6)
+    assert s["energy_balance_rel_error"] < 1e-4
+
+
+def test_energy_balance_every_scenario(b737, manual, locked):
+    cases = [manual, locked]
+    for cfg in (DynamicConfig(), DynamicConfig(surface="wet", braking="max-manual"),
+                DynamicConfig(thermal="1d", wear=1.0), DynamicConfig(slope=-0.02, headwind=-5.0, cooling="correlation"),
+                DynamicConfig(braking="max-manual", wheels="individual", thrust="all-idle")):
+        cases.append(run_stop(b737, 68_000.0, V0, cfg))
+    for r in cases:
+        s = r.summary
+        assert s["energy_balance_rel_error"] < 1e-3, s
+        assert s["thermal_balance_rel_error"] < 1e-3, s
+        # every term carries its own sign
+        assert s["energy_brakes_j"] > 0 and s["energy_tire_slip_j"] > 0 and s["energy_drag_j"] > 0
+        assert s["work_thrust_j"] > 0 and s["energy_rolling_j"] > 0
+
+
+def test_anti_skid_holds_slip(manual):
+    h = manual.history
+    fast = (h["ground_speed_kt"] > 20.0) & (h["time_s"] > 1.0)   # after the pedal application
+    slips = h.loc[fast, [c for c in h.columns if c.startswith("slip_")]].to_numpy()
+    assert slips.min() > 0.05 and slips.max() < 0.35
+    wheel = h.loc[h["ground_speed_kt"] > 20.0, [c for c in h.columns if c.startswith("wheel_speed_")]].to_numpy()
+    assert wheel.min() > 1.0          # no wheel locks above 20 kt
+    assert sum(manual.summary["anti_skid_cycles"]) > 5
+    # the brakes take most of the energy
+    assert manual.summary["energy_brakes_j"] > 0.7 * manual.summary["initial_kinetic_energy_j"]
+
+
+def test_without_anti_skid_the_wheel_locks(locked):
+    h = locked.history
+    assert h["slip_0"].max() > 0.99
+    assert h.loc[h["ground_speed_kt"] > 60.0, "wheel_speed_0_radps"].iloc[-1] < 1.0
+    s = locked.summary
+    # a locked wheel turns no brake: the tires take the energy
+    assert s["energy_brakes_j"] < 0.05 * s["initial_kinetic_energy_j"]
+    assert s["energy_tire_slip_j"] > 0.8 * s["initial_kinetic_energy_j"]
+
+
+def test_fade(b737, manual):
+    worn = run_stop(b737, 68_000.0, V0, DynamicConfig(braking="max-manual", wear=1.0))
+    new_s, worn_s = manual.summary, worn.summary
+    # the friction coefficient falls as the (lighter) stack heats past T* = 500 C
+    assert worn_s["peak_temp_c"] > new_s["peak_temp_c"] + 150
+    assert worn_s["min_brake_mu"] < new_s["min_brake_mu"] < 0.45
+    h = worn.history
+    heating = (h["brake_temp_0_c"] > 600) & (h["time_s"] <= worn_s["peak_time_s"])
+    assert np.all(np.diff(h.loc[heating, "brake_mu_0"].to_numpy()) <= 1e-12)
+    # where the brakes (not the tires) limit the stop, fade makes it longer
+    grip = dict(braking="max-manual", peak_mu=1.6, speed_decay=0.0, anti_skid=True)
+    g_new = run_stop(b737, 68_000.0, V0, DynamicConfig(**grip)).summary
+    g_worn = run_stop(b737, 68_000.0, V0, DynamicConfig(wear=1.0, **grip)).summary
+    assert g_worn["stop_time_s"] > g_new["stop_time_s"] + 0.05
+    assert g_worn["stop_distance_m"] > g_new["stop_distance_m"]
+    assert g_worn["mean_decel_mps2"] < g_new["mean_decel_mps2"]
+
+
+def test_1d_heat_stack_checks_the_lumped_assumption(b737):
+    cfg = dict(wheel_inertia=k_inertia(b737), **LIMIT)
+    lumped = run_stop(b737, 68_000.0, V0, DynamicConfig(**cfg)).summary
+    oned = run_stop(b737, 68_000.0, V0, DynamicConfig(thermal="1d", nodes=12, **cfg)).summary
+    # the friction face runs hotter than the bulk; the bulk follows the lumped model (Bi ~ 0.03).
+    # The lumped model over-predicts the bulk a little: in 1-D the cooling acts at the hotter face.
+    assert oned["peak_surface_temp_c"] > oned["peak_temp_c"] + 20
+    rise = lumped["peak_temp_c"] - 126.85
+    assert 0.0 < lumped["peak_temp_c"] - oned["peak_temp_c"] < 0.02 * rise
+    assert oned["thermal_balance_rel_error"] < 1e-4
+
+
+def test_weight_transfer(b737, manual):
+    h = manual.history
+    W = 68_000.0 * G0
+    # loads sum to weight minus lift at every step
+    assert np.allclose(h["normal_load_nose_n"] + h["normal_load_main_n"], W - h["lift_n"], rtol=1e-9)
+    # static (no braking force): the mains carry d1 / wb = 91 %
+    m0 = build_stop(b737, 68_000.0, 1.0, DynamicConfig(aero=False, anti_skid=False))
+    m0.system.rhs(0.0, m0.system.y0())
+    assert m0.loads.N_main / W == pytest.approx(0.91, abs=1e-9)
+    # Eq (11): braking moves F_B h / wb onto the nose gear
+    a = b737.airplane
+    static_nose = (W - h["lift_n"]) * (1 - a.main_gear_static_share)
+    assert np.allclose(h["normal_load_nose_n"] - static_nose, h["braking_force_n"] * a.cg_height / a.wheelbase,
+                       rtol=1e-6, atol=1e-3)
+    # the main-gear load rises as the spoilers dump lift and the airplane slows
+    early, late = h["normal_load_main_n"].iloc[1], h["normal_load_main_n"].iloc[-1]
+    assert late > early
+
+
+def test_components_declare_and_connect():
+    stack = LumpedHeatStack("stack", 1e5, 500.0)
+    cool = Convection("cool", 2.0, 300.0, 50.0)
+    connect(stack.heat, cool.heat)
+    cool.depends_on = (stack,)
+    sysm = System([cool, stack])                 # sorted causally whatever the given order
+    assert sysm.components[0] is stack
+    d = sysm.rhs(0.0, np.array([500.0]))
+    assert d[0] == pytest.approx(-50.0 * 2.0 * 200.0 / 1e5)   # heat leaves through the convection
+    assert cool.heat.Q_flow > 0 and stack.heat.Q_flow < 0     # positive into each port's owner
+    assert "heat_capacity" in sysm.describe()
+
+
+def test_bad_input(b737):
+    with pytest.raises(ParameterError, match="inertia"):
+        Wheel("w", -1.0, 0.0, 0.5, 10.0)
+    with pytest.raises(ParameterError, match="radius"):
+        Wheel("w", 10.0, 0.0, 0.0, 10.0)
+    m = build_stop(b737, 68_000.0, V0, DynamicConfig(anti_skid=False))
+    with pytest.raises(ParameterError, match="slip limits reversed"):
+        AntiSkid("as", m.wheels[0], m.actuators[0], m.motion, 0.1, 0.2, 0.01, 0.7, 1e6, 2.0)
+    with pytest.raises(ParameterError, match="dt"):
+        GearBrakes(b737, 0.0, 80.0)
+    with pytest.raises(ParameterError, match="braking"):
+        DynamicConfig(braking="hard").validated()
+    with pytest.raises(ParameterError, match="mass"):
+        build_stop(b737, 500_000.0, V0)
+    with pytest.raises(SolverError, match=r"at t = 2 s"):
+        run_stop(b737, 68_000.0, V0, DynamicConfig(t_max=2.0))
+    g = GearBrakes(b737, 1 / 120, 80.0)
+    with pytest.raises(ParameterError):
+        g.step(float("nan"), 3e5, 1e7)
+
+
+def test_cosim_matches_the_ode_model(b737):
+    """The fixed-step gear model at 120 Hz in a point-mass loop against the ODE model, same braking."""
+    cfg = DynamicConfig(braking="max-manual", aero=False, rolling=False, thrust="none", spoilers=False,
+                        bearings=True)
+    ode = run_stop(b737, 68_000.0, V0, cfg).summary
+    dt, M, v, x, t = 1 / 120, 68_000.0, V0, 0.0, 0.0
+    gears = [GearBrakes(b737, dt, V0) for _ in range(2)]
+    a = b737.airplane
+    p_max = b737.friction.max_pressure
+    while v > 0.5 * KT and t < 60:
+        fb = sum(g.wheels[0].force * g.n for g in gears)
+        n_main = M * G0 * a.main_gear_static_share - fb * a.cg_height / a.wheelbase
+        f = sum(g.step(v, n_main / 2, p_max * min(t / 0.4, 1.0)) for g in gears)
+        v -= f / M * dt
+        x += v * dt
+        t += dt
+    e_brake = sum(ws.e_brake for g in gears for ws in g.wheels)
+    assert x == pytest.approx(ode["stop_distance_m"], rel=0.03)
+    assert e_brake == pytest.approx(ode["energy_brakes_j"], rel=0.05)
+    assert max(ws.T for g in gears for ws in g.wheels) - ZERO_C == pytest.approx(ode["peak_temp_c"], abs=30)
