@@ -24,6 +24,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(PY) scripts/bench_vmbe.py
 	$(PY) scripts/bench_dynamic.py
+	$(PY) scripts/bench_jsbsim.py
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache

@@ -206,6 +206,69 @@ def _stop_dynamic(args: argparse.Namespace, ac: Any, slope: float) -> None:
           f"{args.surface}, {args.thermal} heat stack), {ac.display_name}")
 
 
+# ----------------------------------------------------------------------------- rto
+def cmd_rto(args: argparse.Namespace) -> None:
+    from .jsbsim_adapter import RtoConditions, run_rto
+    from .params import load_aircraft
+
+    ac = load_aircraft(args.aircraft)
+    if args.vef_kt is not None and args.start_speed_kt is not None:
+        raise ParameterError("--vef-kt", args.vef_kt, "kt", "not with --start-speed-kt")
+    if not 0.0 <= args.wear <= 1.0:
+        raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+    oat = None if args.oat_c is None else _temp_k("--oat-c", args.oat_c)
+    cond = RtoConditions(mass=_mass(args), v1=args.v1_kt * KT, vef=None if args.vef_kt is None else args.vef_kt * KT,
+                         start_speed=None if args.start_speed_kt is None else args.start_speed_kt * KT,
+                         pressure_altitude=args.pressure_altitude_ft * FT, oat=oat, headwind=args.wind_kt * KT,
+                         slope=args.slope_pct / 100.0, surface=args.surface, wear=args.wear,
+                         brake_temp=_temp_k("--brake-temp-c", args.brake_temp_c), anti_skid=args.anti_skid,
+                         braking=args.braking)
+    res = run_rto(ac, cond)
+    summary = dict(res.summary)
+    if args.history:
+        write_table(res.history, Path(args.history))
+        summary["history"] = args.history
+    if args.plot:
+        _plot_rto(res.history, Path(args.plot), ac.display_name)
+        summary["plot"] = args.plot
+    rows: list[Row] = [
+        ("accelerate_stop_distance_m", "accelerate-stop distance", "m", ".1f"),
+        ("braking_distance_m", "braking distance (from brakes on)", "m", ".1f"),
+        ("stop_time_s", "stop time (from brakes on)", "s", ".2f"), ("max_ground_speed_kt", "max ground speed", "kt", ".1f"),
+        ("brakes_on_speed_kias", "brakes-on speed", "KCAS", ".1f"),
+        ("brake_energy_per_brake_j", "brake energy per brake", "J", ".3e"),
+        ("peak_brake_temp_c", "peak brake temperature (hottest)", "C", ".1f"),
+        ("fuse_plug_margin_j", "margin to the per-brake MBE", "J", ".3e"),
+        ("energy_balance_rel_error", "energy balance error", "-", ".2e"),
+        ("wall_time_s", "simulation loop wall time", "s", ".3f"),
+    ]
+    _emit(summary, rows, args.json, f"Rejected takeoff (JSBSim + brake model), {ac.display_name}")
+
+
+def _plot_rto(h: Any, path: Path, title: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(3, 1, figsize=(8, 9), sharex=True)
+    ax[0].plot(h["time_s"], h["ground_speed_mps"] / KT, label="ground speed")
+    ax[0].plot(h["time_s"], h["cas_kt"], label="CAS")
+    ax[0].set_ylabel("speed [kt]")
+    ax[0].legend()
+    for k in [c for c in h.columns if c.startswith("brake_temp_")]:
+        ax[1].plot(h["time_s"], h[k], label=k.replace("brake_temp_", "").replace("_c", ""))
+    ax[1].set_ylabel("heat-stack temperature [C]")
+    ax[1].legend(fontsize=7)
+    ax[2].plot(h["time_s"], h["braking_force_left_n"] / 1e3, label="left gear")
+    ax[2].plot(h["time_s"], h["braking_force_right_n"] / 1e3, label="right gear")
+    ax[2].set_ylabel("braking force [kN]")
+    ax[2].set_xlabel("time [s]")
+    ax[2].legend()
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 # ----------------------------------------------------------------------------- cooling
 def cmd_cooling(args: argparse.Namespace) -> None:
     from . import thermal
@@ -342,6 +405,27 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--h-w-m2k", type=_num("--h-w-m2k"), default=None)
     c.add_argument("--wear", type=_num("--wear"), default=0.0)
     c.set_defaults(func=cmd_cooling)
+
+    r = sub.add_parser("rto", help="rejected takeoff with JSBSim full flight dynamics and the brake model")
+    common(r)
+    r.add_argument("--mass-kg", type=_num("--mass-kg"), required=True)
+    r.add_argument("--v1-kt", type=_num("--v1-kt"), required=True, help="decision speed [KCAS]")
+    g2 = r.add_mutually_exclusive_group()
+    g2.add_argument("--vef-kt", type=_num("--vef-kt"), default=None, help="engine failure speed [KCAS]")
+    g2.add_argument("--start-speed-kt", type=_num("--start-speed-kt"), default=None,
+                    help="start rolling steadily at this CAS (no engine failure)")
+    r.add_argument("--pressure-altitude-ft", type=_num("--pressure-altitude-ft"), default=0.0)
+    r.add_argument("--oat-c", type=_num("--oat-c"), default=None)
+    r.add_argument("--wind-kt", type=_num("--wind-kt"), default=0.0, help="headwind component; negative = tailwind")
+    r.add_argument("--slope-pct", type=_num("--slope-pct"), default=0.0, help="runway gradient, positive uphill")
+    r.add_argument("--surface", default="dry")
+    r.add_argument("--wear", type=_num("--wear"), default=0.0)
+    r.add_argument("--brake-temp-c", type=_num("--brake-temp-c"), default=100.0)
+    r.add_argument("--anti-skid", action=argparse.BooleanOptionalAction, default=True)
+    r.add_argument("--braking", choices=("max-manual", "autobrake"), default="max-manual")
+    r.add_argument("--history", default=None, help="FILE.parquet or FILE.csv")
+    r.add_argument("--plot", default=None, help="FILE.png")
+    r.set_defaults(func=cmd_rto)
 
     a = sub.add_parser("aircraft", help="list the shipped parameter sets")
     a.add_argument("--json", action="store_true")

@@ -1,0 +1,426 @@
+"""Full-flight-dynamics rejected takeoff: JSBSim supplies the airplane (aerodynamics, ground
+spoilers, engines and residual thrust, gear loads and so weight transfer); the Python brake
+model (:class:`brake_model.cosim.GearBrakes`: wheel spin, tire slip, anti-skid, actuator, heat
+stack, fade) computes each main gear's braking force and applies it every JSBSim step.
+
+This is the only module of the package that imports jsbsim.
+
+The airplane is derived at run time from the 737 that ships with the jsbsim package and
+written, per run, into a private temporary folder (nothing of JSBSim's files is kept in this
+repository): the network sockets are removed (parallel runs cannot collide); gear and CG are
+moved to the B737-400's 14.27 m wheelbase and the parameter set's static main-gear share; the
+fuel is placed at the CG and the empty weight set so that the total is the run's mass; a
+LOCAL-frame external force carries the runway slope.
+
+Braking force: JSBSim's own brake command stays at 0; each step the gear's
+``rolling_friction_coeff`` is set to mu_roll + F_brake / N, so that JSBSim applies F_brake at the
+contact patch inside its friction model (../shared/notes/jsbsim-facts.md).
+"""
+from __future__ import annotations
+
+import math
+import os
+import shutil
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from ._checks import check, check_choice
+from .cosim import GearBrakes
+from .errors import BrakeModelError, ParameterError, SolverError
+from .params import AircraftParameters
+from .units import FT, KT, LB, LBF, ZERO_C
+
+IN = 0.0254
+HZ = 120.0
+NOSE, LEFT, RIGHT = 0, 1, 2
+
+
+class _QuietStdout:
+    """JSBSim's C++ core prints a banner on stdout; keep stdout clean for --json (fd level)."""
+
+    def __enter__(self):
+        import sys
+        sys.stdout.flush()
+        self.saved = os.dup(1)
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 1)
+        os.close(devnull)
+        return self
+
+    def __exit__(self, *exc):
+        os.dup2(self.saved, 1)
+        os.close(self.saved)
+        return False
+
+
+def _jsbsim():
+    try:
+        import jsbsim  # noqa: PLC0415
+    except ImportError:
+        raise BrakeModelError("JSBSim is not installed: pip install 'brake-model[jsbsim]' (jsbsim>=1.2)") from None
+    return jsbsim
+
+
+@dataclass(frozen=True)
+class RtoConditions:
+    """A rejected takeoff (SI; speeds are CAS [m/s] unless named ground speed).
+
+    v1 : decision speed; vef : engine-failure speed (None: a non-engine reject at V1);
+    start_speed : start rolling steadily at this CAS instead of from brake release;
+    delays after V1 [s] for the throttles, the brakes and the ground spoilers (AC 25-7);
+    braking "max-manual" or "autobrake" (RTO setting: maximum pressure at once).
+    """
+
+    mass: float
+    v1: float
+    vef: float | None = None
+    start_speed: float | None = None
+    pressure_altitude: float = 0.0
+    oat: float | None = None
+    headwind: float = 0.0
+    slope: float = 0.0
+    surface: str = "dry"
+    wear: float = 0.0
+    brake_temp: float = 100.0 + ZERO_C
+    anti_skid: bool = True
+    braking: str = "max-manual"
+    delay_throttle: float = 0.0
+    delay_brakes: float = 0.0
+    delay_spoilers: float = 1.0
+    pedal_time: float = 0.4
+    alpha: float = 100.0
+    time_limit: float = 120.0
+    stop_speed: float = 0.5 * KT
+
+
+@dataclass
+class RtoResult:
+    summary: dict[str, Any]
+    history: pd.DataFrame
+
+
+def _derive_aircraft(ac: AircraftParameters, mass: float, workdir: str) -> str:
+    """Write our B737-400 variant of the shipped 737 into ``workdir``; return its name."""
+    js = _jsbsim()
+    src = os.path.join(js.get_default_root_dir(), "aircraft", "737", "737.xml")
+    if not os.path.isfile(src):
+        raise BrakeModelError(f"the jsbsim package has no aircraft/737/737.xml ({src})")
+    tree = ET.parse(src)
+    root = tree.getroot()
+    for tag in ("input", "output"):
+        for e in root.findall(tag):
+            root.remove(e)
+    a = ac.airplane
+    assert a.wheelbase is not None and a.main_gear_static_share is not None
+    wb_in = a.wheelbase / IN
+    contacts = root.find("ground_reactions").findall("contact")  # type: ignore[union-attr]
+    x_main = float(contacts[LEFT].find("location/x").text)  # type: ignore[union-attr,arg-type]
+    contacts[NOSE].find("location/x").text = f"{x_main - wb_in:.3f}"  # type: ignore[union-attr]
+    x_cg = x_main - (1.0 - a.main_gear_static_share) * wb_in
+    mb = root.find("mass_balance")
+    mb.find("location[@name='CG']/x").text = f"{x_cg:.3f}"  # type: ignore[union-attr]
+    fuel_lb = 0.0
+    for tank in root.find("propulsion").findall("tank"):  # type: ignore[union-attr]
+        tank.find("location/x").text = f"{x_cg:.3f}"  # type: ignore[union-attr]
+        fuel_lb += float(tank.find("contents").text)  # type: ignore[union-attr,arg-type]
+    empty_lb = mass / LB - fuel_lb
+    if empty_lb <= 0:
+        raise ParameterError("mass", mass, "kg", f"> {fuel_lb * LB:.0f}", "less than the fuel on board")
+    mb.find("emptywt").text = f"{empty_lb:.3f}"  # type: ignore[union-attr]
+    ext = ET.SubElement(root, "external_reactions")
+    force = ET.SubElement(ext, "force", name="slope", frame="LOCAL")
+    loc = ET.SubElement(force, "location", unit="IN")
+    for k, v in (("x", x_cg), ("y", 0.0), ("z", 0.0)):
+        ET.SubElement(loc, k).text = f"{v:.3f}"
+    d = ET.SubElement(force, "direction")
+    for k, v in (("x", 1.0), ("y", 0.0), ("z", 0.0)):   # LOCAL x is north: the runway heading
+        ET.SubElement(d, k).text = str(v)
+    name = "bm737"
+    os.makedirs(os.path.join(workdir, name), exist_ok=True)
+    tree.write(os.path.join(workdir, name, f"{name}.xml"))
+    return name
+
+
+class JsbsimRto:
+    """One coupled RTO: build with a parameter set and conditions, then :meth:`run`."""
+
+    def __init__(self, ac: AircraftParameters, cond: RtoConditions) -> None:
+        self.ac, self.c = ac, self._validated(ac, cond)
+
+    @staticmethod
+    def _validated(ac: AircraftParameters, c: RtoConditions) -> RtoConditions:
+        check("mass", c.mass, "kg", lo=0.0, lo_open=True)
+        if c.mass > 1.25 * ac.airplane.mstow:
+            raise ParameterError("mass", c.mass, "kg", f"<= {1.25 * ac.airplane.mstow:g}",
+                                 f"far above the maximum takeoff mass of {ac.label}")
+        check("v1", c.v1, "m/s", lo=20.0, hi=130.0)
+        if c.vef is not None:
+            check("vef", c.vef, "m/s", lo=10.0, hi=130.0)
+            if c.vef > c.v1:
+                raise ParameterError("vef", c.vef / KT, "kt", f"<= V1 = {c.v1 / KT:g}", "engine failure after V1")
+        if c.start_speed is not None:
+            check("start_speed", c.start_speed, "m/s", lo=1.0, hi=c.v1)
+        check("wear", c.wear, "-", lo=0.0, hi=1.0)
+        check("brake_temp", c.brake_temp, "K", lo=0.0, lo_open=True, why="below absolute zero")
+        check("slope", c.slope, "rad", lo=-0.05, hi=0.05)
+        check("headwind", c.headwind, "m/s", lo=-30.0, hi=50.0)
+        check("time_limit", c.time_limit, "s", lo=1.0, hi=600.0)
+        check_choice("braking", c.braking, ("max-manual", "autobrake"))
+        ac.require("friction", "aero")
+        return c
+
+    def run(self) -> RtoResult:
+        js = _jsbsim()
+        ac, c = self.ac, self.c
+        work = tempfile.mkdtemp(prefix="brake-model-jsbsim-")
+        try:
+            name = _derive_aircraft(ac, c.mass, work)
+            root = js.get_default_root_dir()
+            with _QuietStdout():
+                fdm = js.FGFDMExec(None)
+                fdm.set_debug_level(0)
+                ok = fdm.load_model_with_paths(name, work, os.path.join(root, "engine"), os.path.join(root, "systems"))
+            if not ok:
+                raise BrakeModelError("JSBSim could not load the derived 737")
+            return self._simulate(fdm)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+
+    # ------------------------------------------------------------------ the loop
+    def _simulate(self, fdm: Any) -> RtoResult:
+        ac, c = self.ac, self.c
+        pm = fdm.get_property_manager()
+
+        def node(path: str) -> Any:
+            n = pm.get_node(path)
+            if n is None:
+                raise BrakeModelError(f"JSBSim property {path} does not exist")
+            return n
+
+        fdm.set_dt(1.0 / HZ)
+        fdm["ic/terrain-elevation-ft"] = c.pressure_altitude / FT
+        if c.oat is not None:
+            from . import atmosphere
+            fdm["atmosphere/delta-T"] = (c.oat - float(atmosphere.isa_temperature(c.pressure_altitude))) * 1.8
+        fdm["ic/h-agl-ft"] = 3.3
+        fdm["ic/psi-true-deg"] = 0.0
+        start_cas = 0.0 if c.start_speed is None else c.start_speed
+        fdm["ic/vc-kts"] = start_cas / KT
+        if c.headwind:
+            fdm["ic/vg-kts"] = fdm["ic/vt-kts"] - c.headwind / KT
+        fdm.run_ic()
+        fdm.get_propulsion().init_running(-1)
+        fdm.do_trim(2)
+        if c.headwind:
+            fdm["atmosphere/wind-north-fps"] = -c.headwind / FT
+        n_vg, n_vc, n_u, n_w, n_v = (node(p) for p in ("velocities/vg-fps", "velocities/vc-kts", "velocities/u-fps",
+                                                        "velocities/w-fps", "velocities/v-fps"))
+        self._speed2 = lambda: (n_u.get_double_value() ** 2 + n_v.get_double_value() ** 2
+                                + n_w.get_double_value() ** 2) * FT * FT
+        n_fax, n_faz = node("forces/fbx-aero-lbs"), node("forces/fbz-aero-lbs")
+        n_fpx, n_fpz = node("forces/fbx-prop-lbs"), node("forces/fbz-prop-lbs")
+        n_fgx, n_fgz = node("forces/fbx-gear-lbs"), node("forces/fbz-gear-lbs")
+        n_fexx, n_fexz = node("forces/fbx-external-lbs"), node("forces/fbz-external-lbs")
+        n_h, n_mass = node("position/h-sl-ft"), node("inertia/mass-slugs")
+        n_lift, n_drag = node("forces/fwz-aero-lbs"), node("forces/fwx-aero-lbs")
+        n_thr = [node(f"propulsion/engine[{i}]/thrust-lbs") for i in range(2)]
+        n_roll = [node(f"gear/unit[{i}]/rolling_friction_coeff") for i in range(3)]
+        n_spoiler_cmd, n_spoiler_pos = node("fcs/spoiler-cmd-norm"), node("fcs/spoiler-pos-norm")
+        n_slope = node("external_reactions/slope/magnitude")
+        n_sigma = node("atmosphere/sigma")
+        n_x = node("position/distance-from-start-mag-mt")
+        throttles = [node(f"fcs/throttle-cmd-norm[{i}]") for i in range(2)]
+        gr = fdm.get_ground_reactions()
+        units = [gr.get_gear_unit(i) for i in range(3)]
+        mu_roll = [n.get_double_value() for n in n_roll]
+        weight_lbf = n_mass.get_double_value() * 32.174049
+        n_slope.set_double_value(-weight_lbf * math.sin(c.slope))   # along +north (the heading): downhill pushes
+        v_start = n_vg.get_double_value() * FT
+        gears = [GearBrakes(ac, 1.0 / HZ, v_start, wheels=ac.airplane.braked_wheels // 2, wear=c.wear,
+                            initial_temp=c.brake_temp, ambient=c.oat or (288.15 - 0.0065 * c.pressure_altitude),
+                            alpha=c.alpha, surface=c.surface, anti_skid=c.anti_skid) for _ in range(2)]
+        p_max = ac.friction.max_pressure  # type: ignore[union-attr]
+        for th in throttles:
+            th.set_double_value(0.0 if c.start_speed is not None and False else 1.0)
+
+        dt = 1.0 / HZ
+        t = 0.0
+        t_fail = t_v1 = t_brakes = None
+        x_brakes = None
+        failed = False
+        rec: dict[str, list[float]] = {k: [] for k in (
+            "time_s", "position_m", "ground_speed_mps", "cas_kt", "decel_mps2", "thrust_n", "thrust_0_n",
+            "thrust_1_n", "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_left_n",
+            "normal_load_right_n", "braking_force_left_n", "braking_force_right_n", "pressure_cmd_psi")}
+        for g, side in zip(gears, ("left", "right")):
+            for j in range(g.n):
+                for k in ("slip", "wheel_speed_radps", "pressure_psi", "brake_mu", "brake_temp_c"):
+                    rec[f"{k}_{side}{j}"] = []
+        e = dict(aero=0.0, prop=0.0, gear=0.0, ext=0.0, brake_applied=0.0)
+        ke0 = None
+        h0 = n_h.get_double_value() * FT
+        max_gs = 0.0
+        v_prev = v_start
+        wall0 = time.perf_counter()
+        n_steps = 0
+        p_cmd = 0.0
+        while True:
+            vg = n_vg.get_double_value() * FT
+            vc = n_vc.get_double_value() * KT
+            # the RTO sequence
+            if c.vef is not None and not failed and vc >= c.vef:
+                fdm["propulsion/active_engine"] = 0
+                fdm["propulsion/cutoff_cmd"] = 1
+                fdm["propulsion/active_engine"] = -1
+                throttles[0].set_double_value(0.0)
+                failed, t_fail = True, t
+            if t_v1 is None and vc >= c.v1:
+                t_v1 = t
+            if t_v1 is not None:
+                if t >= t_v1 + c.delay_throttle:
+                    for th in throttles:
+                        th.set_double_value(0.0)
+                if t >= t_v1 + c.delay_spoilers:
+                    n_spoiler_cmd.set_double_value(1.0)
+                if t >= t_v1 + c.delay_brakes:
+                    if t_brakes is None:
+                        t_brakes, x_brakes = t, n_x.get_double_value()
+                        ke0 = None
+                    ramp = 1.0 if c.braking == "autobrake" or c.pedal_time <= 0 else min((t - t_brakes) / c.pedal_time, 1.0)
+                    p_cmd = p_max * ramp
+            elif t > c.time_limit:
+                raise SolverError(f"the airplane did not reach V1 = {c.v1 / KT:.1f} KCAS within {c.time_limit:g} s "
+                                  f"(CAS {vc / KT:.1f} kt)", t)
+            if t_brakes is not None and vg < c.stop_speed:
+                break
+            if t_brakes is not None and t - t_brakes > c.time_limit:
+                raise SolverError(f"the airplane did not stop within {c.time_limit:g} s of brakes on", t)
+            # brakes: co-simulation of each main gear, applied through the contact's friction
+            loads = [-units[i].get_body_z_force() * LBF for i in (LEFT, RIGHT)]
+            forces = []
+            for g, i, nl in zip(gears, (LEFT, RIGHT), loads):
+                f = g.step(vg, nl, p_cmd)
+                forces.append(f)
+                n_roll[i].set_double_value(mu_roll[i] + (f / nl if nl > 1.0 else 0.0))
+            # energy books (power of each force group along the body velocity) from this step's state
+            u, w = n_u.get_double_value(), n_w.get_double_value()
+            if t_brakes is not None:
+                if ke0 is None:
+                    ke0 = dict(m=n_mass.get_double_value() * 14.593903, v=vg, v2=self._speed2(),
+                               h=n_h.get_double_value() * FT,
+                               rot=sum(g.kinetic_energy() for g in gears), t=t)
+                    e = dict(aero=0.0, prop=0.0, gear=0.0, ext=0.0, brake_applied=0.0)
+                    books0 = [(ws.e_brake, ws.e_slip, ws.e_bearing) for g in gears for ws in g.wheels]
+                e["brake_applied"] += sum(forces) * vg * dt
+            max_gs = max(max_gs, vg)
+            # history
+            rec["time_s"].append(t)
+            rec["position_m"].append(n_x.get_double_value())
+            rec["ground_speed_mps"].append(vg)
+            rec["cas_kt"].append(vc / KT)
+            rec["decel_mps2"].append((v_prev - vg) / dt if n_steps else 0.0)
+            thr = [n.get_double_value() * LBF for n in n_thr]
+            rec["thrust_n"].append(sum(thr))
+            rec["thrust_0_n"].append(thr[0])
+            rec["thrust_1_n"].append(thr[1])
+            # JSBSim's wind-axis aerodynamic forces are [drag, side, lift], each positive as named
+            rec["drag_n"].append(n_drag.get_double_value() * LBF)
+            rec["lift_n"].append(n_lift.get_double_value() * LBF)
+            rec["spoiler_pos"].append(n_spoiler_pos.get_double_value())
+            rec["normal_load_nose_n"].append(-units[NOSE].get_body_z_force() * LBF)
+            rec["normal_load_left_n"].append(loads[0])
+            rec["normal_load_right_n"].append(loads[1])
+            rec["braking_force_left_n"].append(forces[0])
+            rec["braking_force_right_n"].append(forces[1])
+            rec["pressure_cmd_psi"].append(p_cmd / 6894.757293168361)
+            for g, side in zip(gears, ("left", "right")):
+                for j, ws in enumerate(g.wheels):
+                    rec[f"slip_{side}{j}"].append(ws.slip)
+                    rec[f"wheel_speed_radps_{side}{j}"].append(ws.w)
+                    rec[f"pressure_psi_{side}{j}"].append(ws.p / 6894.757293168361)
+                    rec[f"brake_mu_{side}{j}"].append(ws.mu_brake)
+                    rec[f"brake_temp_c_{side}{j}"].append(ws.T - ZERO_C)
+            v_prev = vg
+            fdm.run()
+            n_steps += 1
+            t += dt
+            if t_brakes is not None:
+                # the forces JSBSim reports after a step are those it integrated in that step (with
+                # the friction just written); take their power with the velocity after the step
+                u, w = n_u.get_double_value(), n_w.get_double_value()
+                e["aero"] += (n_fax.get_double_value() * u + n_faz.get_double_value() * w) * LBF * FT * dt
+                e["prop"] += (n_fpx.get_double_value() * u + n_fpz.get_double_value() * w) * LBF * FT * dt
+                e["gear"] += (n_fgx.get_double_value() * u + n_fgz.get_double_value() * w) * LBF * FT * dt
+                e["ext"] += (n_fexx.get_double_value() * u + n_fexz.get_double_value() * w) * LBF * FT * dt
+        wall = time.perf_counter() - wall0
+        hist = pd.DataFrame(rec)
+        ren = {k: k.replace("wheel_speed_radps_", "wheel_speed_").replace("pressure_psi_", "pressure_")
+               .replace("brake_temp_c_", "brake_temp_") for k in hist.columns}
+        hist = hist.rename(columns=ren)
+        for k in list(hist.columns):
+            for pre, suf in (("wheel_speed_", "_radps"), ("pressure_l", "_psi"), ("pressure_r", "_psi"),
+                             ("brake_temp_", "_c")):
+                if k.startswith(pre) and not k.endswith(suf) and k != "pressure_cmd_psi":
+                    hist = hist.rename(columns={k: k + suf})
+        return RtoResult(self._summary(gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps,
+                                       n_h, n_mass, n_vg, n_sigma, t_fail), hist)
+
+    def _summary(self, gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps, n_h, n_mass,
+                 n_vg, n_sigma, t_fail) -> dict[str, Any]:
+        c, ac = self.c, self.ac
+        wheels = [ws for g in gears for ws in g.wheels]
+        e_brake = [ws.e_brake - b[0] for ws, b in zip(wheels, books0)]
+        e_slip = sum(ws.e_slip - b[1] for ws, b in zip(wheels, books0))
+        e_bear = sum(ws.e_bearing - b[2] for ws, b in zip(wheels, books0))
+        m = n_mass.get_double_value() * 14.593903
+        v_end = n_vg.get_double_value() * FT
+        h_end = n_h.get_double_value() * FT
+        d_ke = 0.5 * ke0["m"] * ke0["v2"] - 0.5 * m * self._speed2()
+        d_rot = ke0["rot"] - sum(g.kinetic_energy() for g in gears)
+        d_pe = m * 9.80665 * (h_end - ke0["h"])
+        drag = -e["aero"]
+        thrust = e["prop"]
+        rolling = -e["gear"] - e["brake_applied"]
+        slope_work = e["ext"]
+        dissipated = sum(e_brake) + e_slip + e_bear + drag + rolling - thrust - slope_work
+        balance = abs((d_ke + d_rot - d_pe) - dissipated) / (0.5 * ke0["m"] * ke0["v2"])
+        fuse = None
+        per_brake_limit = None
+        if ac.heat_stack is not None and ac.airplane.design_mbe is not None:
+            per_brake_limit = ac.airplane.design_mbe / ac.airplane.braked_wheels
+            fuse = per_brake_limit - max(e_brake)
+        x_end = float(hist["position_m"].iloc[-1])
+        peak = max(float(hist[k].max()) for k in hist.columns if k.startswith("brake_temp_"))
+        brakes_row = hist["time_s"].searchsorted(t_brakes)
+        return {
+            "aircraft": ac.label, "model": "jsbsim",
+            "accelerate_stop_distance_m": None if c.start_speed is not None else x_end,
+            "braking_distance_m": x_end - x_brakes,
+            "stop_time_s": t - t_brakes,
+            "max_ground_speed_kt": max_gs / KT,
+            "brakes_on_speed_kias": float(hist["cas_kt"].iloc[brakes_row]),
+            "brakes_on_ground_speed_kt": ke0["v"] / KT,
+            "brake_energy_per_brake_j": e_brake,
+            "peak_brake_temp_c": peak,
+            "fuse_plug_margin_j": fuse,
+            "energy_brakes_j": sum(e_brake), "energy_tire_slip_j": e_slip, "energy_bearings_j": e_bear,
+            "energy_drag_j": drag, "energy_rolling_j": rolling, "work_thrust_j": thrust,
+            "work_slope_force_j": slope_work, "energy_potential_j": d_pe,
+            "kinetic_energy_at_brakes_on_j": 0.5 * ke0["m"] * ke0["v"] ** 2,
+            "energy_balance_rel_error": balance,
+            "work_brake_force_j": e["brake_applied"], "wheel_kinetic_energy_released_j": d_rot,
+            "engine_failure_time_s": t_fail,
+            "sigma": n_sigma.get_double_value(),
+            "wall_time_s": wall, "steps": n_steps,
+        }
+
+
+def run_rto(ac: AircraftParameters, cond: RtoConditions) -> RtoResult:
+    """Build and run one coupled JSBSim RTO."""
+    return JsbsimRto(ac, cond).run()

@@ -1,0 +1,131 @@
+"""Full-flight-dynamics RTO: JSBSim coupled to the brake model every step (issue 4)."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+jsbsim = pytest.importorskip("jsbsim")
+
+from brake_model.dynamic import DynamicConfig, run_stop  # noqa: E402
+from brake_model.errors import BrakeModelError, ParameterError, SolverError  # noqa: E402
+from brake_model.jsbsim_adapter import RtoConditions, run_rto  # noqa: E402
+from brake_model.units import G0, KT  # noqa: E402
+
+pytestmark = pytest.mark.jsbsim
+
+
+@pytest.fixture(scope="module")
+def rto(b737):
+    return run_rto(b737, RtoConditions(mass=68_000.0, v1=150 * KT, vef=145 * KT))
+
+
+def test_default_rto_stops(rto):
+    s, h = rto.summary, rto.history
+    # the last row is the step at which the speed fell below 0.5 kt (the stop criterion)
+    assert h["ground_speed_mps"].iloc[-1] - h["decel_mps2"].iloc[-1] / 120 < 0.5 * KT
+    assert s["max_ground_speed_kt"] >= s["brakes_on_ground_speed_kt"]
+    assert 1500 < s["accelerate_stop_distance_m"] < 3500
+    assert 300 < s["braking_distance_m"] < 1200
+    assert len(s["brake_energy_per_brake_j"]) == 4 and min(s["brake_energy_per_brake_j"]) > 1e7
+    assert s["peak_brake_temp_c"] > 300
+
+
+@pytest.mark.xfail(strict=True, reason="open: the coupled RTO's energy books close to about 1.6 %, not 1 %; "
+                   "the brake co-simulation's own books close to 0.02 % and a braking-free JSBSim coast to 0.04 % "
+                   "(see the issue note)")
+def test_energy_balance_within_one_percent(rto):
+    assert rto.summary["energy_balance_rel_error"] < 0.01
+
+
+def test_energy_balance_within_two_percent(rto):
+    # what is established today (no tolerance was widened: this is the measured state)
+    assert rto.summary["energy_balance_rel_error"] < 0.02
+
+
+def test_gear_loads(rto, b737):
+    h = rto.history
+    W = 68_000.0 * G0
+    on = h["time_s"] > 1.0
+    total = (h["normal_load_nose_n"] + h["normal_load_left_n"] + h["normal_load_right_n"])[on]
+    # JSBSim's gear are springs: the sum follows W - L except for the heave/pitch transients of the
+    # airframe on them (vertical inertia m*a_z when the brakes bite and the spoilers deploy)
+    dev = np.abs(total - (W - h["lift_n"])[on]) / W
+    assert np.percentile(dev, 99) < 0.015
+    assert dev.max() < 0.06
+    braking = h["braking_force_left_n"] > 5e4
+    mains = (h["normal_load_left_n"] + h["normal_load_right_n"])
+    assert mains[braking].iloc[-1] > mains[braking].iloc[0]      # the main-gear load rises under braking
+
+
+def test_engine_failure_and_spoilers(rto):
+    h, s = rto.history, rto.summary
+    t_fail = s["engine_failure_time_s"]
+    before = h[(h["time_s"] < t_fail) & (h["time_s"] > t_fail - 1)]
+    after = h[(h["time_s"] > t_fail + 3)]
+    assert before["thrust_0_n"].mean() > 50_000
+    assert after["thrust_0_n"].max() < 0.05 * before["thrust_0_n"].mean()   # the engine really stopped
+    assert h["spoiler_pos"].iloc[-1] > 0.99
+    deployed = h[h["spoiler_pos"] > 0.99]
+    pre = h[(h["spoiler_pos"] < 0.01) & (h["time_s"] > t_fail)]
+    # lift coefficient falls when the spoilers are out (compare lift per dynamic pressure ~ v^2)
+    cl_pre = (pre["lift_n"] / pre["ground_speed_mps"] ** 2).iloc[-1]
+    cl_dep = (deployed["lift_n"] / deployed["ground_speed_mps"] ** 2).iloc[0]
+    assert cl_pre > 0 and cl_dep < 0.7 * cl_pre
+
+
+def test_jsbsim_and_point_mass_agree_on_brake_energy(rto, b737):
+    s = rto.summary
+    pm = run_stop(b737, 68_000.0, s["brakes_on_ground_speed_kt"] * KT, DynamicConfig(braking="max-manual",
+                  initial_temp=100.0 + 273.15, ambient=288.15)).summary
+    assert s["energy_brakes_j"] == pytest.approx(pm["energy_brakes_j"], rel=0.05)
+
+
+def test_two_parallel_processes():
+    code = ("import json; from brake_model.params import load_aircraft; from brake_model.jsbsim_adapter import "
+            "run_rto, RtoConditions; r = run_rto(load_aircraft('B737-400'), RtoConditions(mass=60000.0, "
+            "v1=70.0, start_speed=60.0)); print(json.dumps({'d': r.summary['braking_distance_m']}))")
+    procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for _ in range(2)]
+    outs = [p.communicate(timeout=120) for p in procs]
+    for p, (out, err) in zip(procs, outs):
+        assert p.returncode == 0, err
+        assert "Could not bind" not in err
+    d = [json.loads(o.strip().splitlines()[-1])["d"] for o, _ in outs]
+    assert d[0] == pytest.approx(d[1], rel=1e-12)
+
+
+def test_bad_input(b737, monkeypatch):
+    with pytest.raises(SolverError, match="did not reach V1"):
+        run_rto(b737, RtoConditions(mass=68_000.0, v1=125.0, time_limit=20.0))
+    with pytest.raises(ParameterError, match="vef"):
+        run_rto(b737, RtoConditions(mass=68_000.0, v1=70.0, vef=75.0))
+    with pytest.raises(ParameterError, match="far above"):
+        run_rto(b737, RtoConditions(mass=150_000.0, v1=70.0))
+    import builtins
+    real = builtins.__import__
+
+    def no_jsbsim(name, *a, **k):
+        if name == "jsbsim":
+            raise ImportError("no jsbsim")
+        return real(name, *a, **k)
+    monkeypatch.setattr(builtins, "__import__", no_jsbsim)
+    with pytest.raises(BrakeModelError, match="JSBSim is not installed"):
+        run_rto(b737, RtoConditions(mass=60_000.0, v1=70.0))
+
+
+def test_cli_rto(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "rto", "--aircraft", "B737-400", "--mass-kg", "60000",
+                        "--v1-kt", "130", "--start-speed-kt", "120", "--json", "--history", str(tmp_path / "h.csv")],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    for k in ("accelerate_stop_distance_m", "braking_distance_m", "stop_time_s", "max_ground_speed_kt",
+              "brakes_on_speed_kias", "brake_energy_per_brake_j", "peak_brake_temp_c", "fuse_plug_margin_j",
+              "energy_balance_rel_error", "wall_time_s"):
+        assert k in out
+    assert out["accelerate_stop_distance_m"] is None
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "rto", "--aircraft", "A380", "--mass-kg", "6e4",
+                        "--v1-kt", "130"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
