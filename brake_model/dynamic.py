@@ -469,7 +469,6 @@ def _per_brake_energy(model: StopModel, h: pd.DataFrame) -> list[float]:
     for i, (s, w) in enumerate(zip(model.stacks, model.wheels)):
         temp = h[f"brake_temp_{i}_c"].to_numpy()
         surf = h[f"surface_temp_{i}_c"].to_numpy()
-        area = model.system.components  # noqa: F841 (documentation: cooling acts on the surface)
         cool = 0.0
         for c in model.books.coolers:
             comp = c[0]

@@ -246,8 +246,8 @@ class JsbsimRto:
                             initial_temp=c.brake_temp, ambient=c.oat or (288.15 - 0.0065 * c.pressure_altitude),
                             alpha=c.alpha, surface=c.surface, anti_skid=c.anti_skid) for _ in range(2)]
         p_max = ac.friction.max_pressure  # type: ignore[union-attr]
-        for th in throttles:
-            th.set_double_value(0.0 if c.start_speed is not None and False else 1.0)
+        for th in throttles:          # takeoff thrust from brake release (or from the start speed)
+            th.set_double_value(1.0)
 
         dt = 1.0 / HZ
         t = 0.0

@@ -24,7 +24,7 @@ load <-> braking force through Eq 11) is linear and the airplane plant solves it
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Iterable, Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -210,6 +210,3 @@ def _toposort(components: list[Component]) -> list[Component]:
         visit(c)
     return done
 
-
-def iter_of(x: Iterable[Any]) -> list[Any]:
-    return list(x)
