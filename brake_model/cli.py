@@ -26,8 +26,8 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _num(name: str, lo: float | None = None, hi: float | None = None) -> Callable[[str], float]:
-    """argparse type: a finite float in [lo, hi], with a message naming the flag."""
+def _num(name: str) -> Callable[[str], float]:
+    """argparse type: a finite float, with a message naming the flag (ranges are checked later)."""
     def conv(text: str) -> float:
         try:
             v = float(text)
@@ -89,6 +89,18 @@ def _slope(args: argparse.Namespace) -> tuple[float, float]:
     return slope, length
 
 
+def _wear(args: argparse.Namespace) -> float:
+    if not 0.0 <= args.wear <= 1.0:
+        raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+    return args.wear
+
+
+def _write_history(args: argparse.Namespace, df: Any, summary: dict[str, Any]) -> None:
+    if args.history:
+        write_table(df, Path(args.history))
+        summary["history"] = args.history
+
+
 def _mass(args: argparse.Namespace) -> float:
     if not args.mass_kg > 0:
         raise ParameterError("--mass-kg", args.mass_kg, "kg", "> 0")
@@ -104,8 +116,7 @@ def cmd_vmbe(args: argparse.Namespace) -> None:
     ac = load_aircraft(args.aircraft)
     if args.sigma is not None and not (0.0 < args.sigma <= 1.5):
         raise ParameterError("--sigma", args.sigma, "-", "(0, 1.5]")
-    if not 0.0 <= args.wear <= 1.0:
-        raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+    _wear(args)
     if args.taxi_energy_mj < 0:
         raise ParameterError("--taxi-energy-mj", args.taxi_energy_mj, "MJ", ">= 0")
     slope, length = _slope(args)
@@ -151,8 +162,7 @@ def cmd_stop(args: argparse.Namespace) -> None:
     from .params import load_aircraft
 
     ac = load_aircraft(args.aircraft)
-    if not 0.0 <= args.wear <= 1.0:
-        raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+    _wear(args)
     if not args.decel_mps2 > 0:
         raise ParameterError("--decel-mps2", args.decel_mps2, "m/s^2", "> 0")
     if args.h_w_m2k < 0:
@@ -165,9 +175,7 @@ def cmd_stop(args: argparse.Namespace) -> None:
                     _temp_k("--initial-temp-c", args.initial_temp_c), _temp_k("--ambient-temp-c", args.ambient_temp_c),
                     args.h_w_m2k, slope)
     summary: dict[str, Any] = {"aircraft": ac.label, "model": "analytic", **stop_summary(case)}
-    if args.history:
-        write_table(case.history(), Path(args.history))
-        summary["history"] = args.history
+    _write_history(args, case.history(), summary)
     rows: list[Row] = [
         ("stop_time_s", "stop time", "s", ".2f"), ("stop_distance_m", "stop distance", "m", ".2f"),
         ("stop_distance_ft", "stop distance", "ft", ".2f"), ("peak_temp_c", "peak heat-stack temperature", "C", ".2f"),
@@ -187,9 +195,7 @@ def _stop_dynamic(args: argparse.Namespace, ac: Any, slope: float) -> None:
                         cooling=args.cooling, wheels="individual" if args.per_wheel else "grouped")
     res = run_stop(ac, _mass(args), _speed_arg(args), cfg)
     summary = dict(res.summary)
-    if args.history:
-        write_table(res.history, Path(args.history))
-        summary["history"] = args.history
+    _write_history(args, res.history, summary)
     rows: list[Row] = [
         ("stop_time_s", "stop time", "s", ".2f"), ("stop_distance_m", "stop distance", "m", ".2f"),
         ("stop_distance_ft", "stop distance", "ft", ".1f"), ("peak_temp_c", "peak heat-stack temperature", "C", ".2f"),
@@ -214,8 +220,7 @@ def cmd_rto(args: argparse.Namespace) -> None:
     ac = load_aircraft(args.aircraft)
     if args.vef_kt is not None and args.start_speed_kt is not None:
         raise ParameterError("--vef-kt", args.vef_kt, "kt", "not with --start-speed-kt")
-    if not 0.0 <= args.wear <= 1.0:
-        raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+    _wear(args)
     oat = None if args.oat_c is None else _temp_k("--oat-c", args.oat_c)
     cond = RtoConditions(mass=_mass(args), v1=args.v1_kt * KT, vef=None if args.vef_kt is None else args.vef_kt * KT,
                          start_speed=None if args.start_speed_kt is None else args.start_speed_kt * KT,
@@ -225,9 +230,7 @@ def cmd_rto(args: argparse.Namespace) -> None:
                          braking=args.braking)
     res = run_rto(ac, cond)
     summary = dict(res.summary)
-    if args.history:
-        write_table(res.history, Path(args.history))
-        summary["history"] = args.history
+    _write_history(args, res.history, summary)
     if args.plot:
         _plot_rto(res.history, Path(args.plot), ac.display_name)
         summary["plot"] = args.plot
@@ -287,8 +290,7 @@ def cmd_cooling(args: argparse.Namespace) -> None:
             raise ParameterError("--d-per-s", "(missing)", "1/s", "> 0", "give --d-per-s, or --aircraft with --h-w-m2k")
         if args.h_w_m2k <= 0:
             raise ParameterError("--h-w-m2k", args.h_w_m2k, "W/(m^2 K)", "> 0")
-        if not 0.0 <= args.wear <= 1.0:
-            raise ParameterError("--wear", args.wear, "-", "[0, 1]")
+        _wear(args)
         ac = load_aircraft(args.aircraft)
         d = decay_constant_for(ac, args.h_w_m2k, args.wear)
         label = ac.label

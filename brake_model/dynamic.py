@@ -31,7 +31,7 @@ from .errors import ParameterError, SolverError
 from .params import AircraftParameters
 from .thermal import disc_convection_coefficient
 from .tire import fit_burckhardt
-from .units import FT, KT, ZERO_C
+from .units import FT, KT, PSI, ZERO_C
 
 
 @dataclass(frozen=True)
@@ -193,7 +193,7 @@ def build_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicCo
         coolers.extend(cool)
         comps += [actuator, wheel, tire, stack, fric, *cool]
     motion.contacts = [w.contact for w in wheels]
-    n_op = {"engine-failure": eng_count(ac) - 1, "all-idle": eng_count(ac), "none": 0}[cfg.thrust]
+    n_op = {"engine-failure": a.engines - 1, "all-idle": a.engines, "none": 0}[cfg.thrust]
     thrust_n = n_op * eng.idle_thrust_fraction * sigma * eng.max_thrust_per_engine
     spoiler_time = aero.spoiler_time if cfg.spoilers else 0.0
 
@@ -233,10 +233,6 @@ def build_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicCo
                                     ask.sample_time, ask.release_factor, ask.reapply_rate, ask.min_speed)
                            for i, (w, act_) in enumerate(zip(wheels, acts))]
     return model
-
-
-def eng_count(ac: AircraftParameters) -> int:
-    return ac.airplane.engines
 
 
 @dataclass
@@ -359,55 +355,26 @@ def simulate_stop(model: StopModel) -> StopResult:
 def _history(model: StopModel, T: np.ndarray, Y: np.ndarray) -> pd.DataFrame:
     """Re-evaluate every output at the solver's steps (the schedules keep their past)."""
     sysm, L = model.system, model.loads
-    n = len(model.wheels)
-    cols: dict[str, list[float]] = {k: [] for k in (
-        "time_s", "position_m", "ground_speed_mps", "ground_speed_kt", "airspeed_mps", "decel_mps2", "thrust_n",
-        "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_main_n", "braking_force_n")}
-    for i in range(n):
-        for k in ("normal_load", "braking_force", "slip", "wheel_speed_radps", "pressure_pa", "pressure_cmd_pa",
-                  "brake_mu", "brake_temp_k", "surface_temp_k", "tire_mu"):
-            cols[f"{k}_{i}" if not k.endswith(("_radps", "_pa", "_k")) else k.replace("_radps", f"_{i}_radps")
-                 .replace("_cmd_pa", f"_cmd_{i}_pa").replace("pressure_pa", f"pressure_{i}_pa")
-                 .replace("temp_k", f"temp_{i}_k")] = []
+    per_wheel = ("normal_load_{}_n", "braking_force_{}_n", "slip_{}", "wheel_speed_{}_radps", "pressure_{}_pa",
+                 "pressure_cmd_{}_pa", "brake_mu_{}", "brake_temp_{}_c", "surface_temp_{}_c", "tire_mu_{}")
+    names = ["time_s", "position_m", "ground_speed_mps", "ground_speed_kt", "airspeed_mps", "decel_mps2", "thrust_n",
+             "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_main_n", "braking_force_n"]
+    names += [f.format(i) for i in range(len(model.wheels)) for f in per_wheel]
+    rows = []
+    parts = list(zip(model.wheels, model.tires, model.brakes, model.actuators, model.stacks))
     for j, tt in enumerate(T):
         yy = Y[:, j]
         sysm.rhs(float(tt), yy)
-        cols["time_s"].append(tt)
-        cols["position_m"].append(yy[model.motion.offset])
         v = model.motion.v
-        cols["ground_speed_mps"].append(v)
-        cols["ground_speed_kt"].append(v / KT)
-        cols["airspeed_mps"].append(L.airspeed)
-        cols["decel_mps2"].append(-L.accel)
-        cols["thrust_n"].append(L.thrust)
-        cols["drag_n"].append(L.drag)
-        cols["lift_n"].append(L.lift)
-        cols["spoiler_pos"].append(L.spoiler_pos)
-        cols["normal_load_nose_n"].append(L.N_nose)
-        cols["normal_load_main_n"].append(L.N_main)
-        cols["braking_force_n"].append(L.F_brake)
-        for i, (w, tr, b, a, s) in enumerate(zip(model.wheels, model.tires, model.brakes, model.actuators, model.stacks)):
-            cols[f"normal_load_{i}"].append(w.contact.N)
-            cols[f"braking_force_{i}"].append(w.contact.F)
-            cols[f"slip_{i}"].append(tr.slip if not w.rigid else 0.0)
-            cols[f"wheel_speed_{i}_radps"].append(w.w)
-            cols[f"pressure_{i}_pa"].append(a.p)
-            cols[f"pressure_cmd_{i}_pa"].append(a.command_at(float(tt)))
-            cols[f"brake_mu_{i}"].append(b.mu)
-            cols[f"brake_temp_{i}_k"].append(s.bulk_T)
-            cols[f"surface_temp_{i}_k"].append(s.surface_T)
-            cols[f"tire_mu_{i}"].append(w.contact.mu)
-    df = pd.DataFrame(cols)
-    # unit suffixes for the per-wheel columns
-    ren = {}
-    for i in range(n):
-        ren.update({f"normal_load_{i}": f"normal_load_{i}_n", f"braking_force_{i}": f"braking_force_{i}_n",
-                    f"brake_mu_{i}": f"brake_mu_{i}", f"tire_mu_{i}": f"tire_mu_{i}"})
-    df = df.rename(columns=ren)
-    for i in range(n):
-        df[f"brake_temp_{i}_c"] = df.pop(f"brake_temp_{i}_k") - ZERO_C
-        df[f"surface_temp_{i}_c"] = df.pop(f"surface_temp_{i}_k") - ZERO_C
-        df[f"pressure_{i}_psi"] = df[f"pressure_{i}_pa"] / 6894.757293168361
+        row = [tt, yy[model.motion.offset], v, v / KT, L.airspeed, -L.accel, L.thrust, L.drag, L.lift,
+               L.spoiler_pos, L.N_nose, L.N_main, L.F_brake]
+        for w, tr, b, a, s in parts:
+            row += [w.contact.N, w.contact.F, 0.0 if w.rigid else tr.slip, w.w, a.p, a.command_at(float(tt)), b.mu,
+                    s.bulk_T - ZERO_C, s.surface_T - ZERO_C, w.contact.mu]
+        rows.append(row)
+    df = pd.DataFrame(rows, columns=names)
+    for i in range(len(model.wheels)):
+        df[f"pressure_{i}_psi"] = df[f"pressure_{i}_pa"] / PSI
     for k, idx in model.system.index.items():
         if k.startswith("energy."):
             df[f"energy_{k.split('.')[1]}_j"] = Y[idx]

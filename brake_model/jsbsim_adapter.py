@@ -30,15 +30,18 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from . import atmosphere
 from ._checks import check, check_choice
 from .cosim import GearBrakes
 from .errors import BrakeModelError, ParameterError, SolverError
 from .params import AircraftParameters
-from .units import FT, KT, LB, LBF, ZERO_C
+from .units import FT, G0_FPS2, KT, LB, LBF, PSI, SLUG, ZERO_C
 
 IN = 0.0254
 HZ = 120.0
 NOSE, LEFT, RIGHT = 0, 1, 2
+#: per-wheel history columns ({} is the wheel, e.g. "left0")
+WHEEL_COLUMNS = ("slip_{}", "wheel_speed_{}_radps", "pressure_{}_psi", "brake_mu_{}", "brake_temp_{}_c")
 
 
 class _QuietStdout:
@@ -206,7 +209,6 @@ class JsbsimRto:
         fdm.set_dt(1.0 / HZ)
         fdm["ic/terrain-elevation-ft"] = c.pressure_altitude / FT
         if c.oat is not None:
-            from . import atmosphere
             fdm["atmosphere/delta-T"] = (c.oat - float(atmosphere.isa_temperature(c.pressure_altitude))) * 1.8
         fdm["ic/h-agl-ft"] = 3.3
         fdm["ic/psi-true-deg"] = 0.0
@@ -239,11 +241,12 @@ class JsbsimRto:
         gr = fdm.get_ground_reactions()
         units = [gr.get_gear_unit(i) for i in range(3)]
         mu_roll = [n.get_double_value() for n in n_roll]
-        weight_lbf = n_mass.get_double_value() * 32.174049
+        weight_lbf = n_mass.get_double_value() * G0_FPS2
         n_slope.set_double_value(-weight_lbf * math.sin(c.slope))   # along +north (the heading): downhill pushes
         v_start = n_vg.get_double_value() * FT
+        ambient = c.oat if c.oat is not None else float(atmosphere.isa_temperature(c.pressure_altitude))
         gears = [GearBrakes(ac, 1.0 / HZ, v_start, wheels=ac.airplane.braked_wheels // 2, wear=c.wear,
-                            initial_temp=c.brake_temp, ambient=c.oat or (288.15 - 0.0065 * c.pressure_altitude),
+                            initial_temp=c.brake_temp, ambient=ambient,
                             alpha=c.alpha, surface=c.surface, anti_skid=c.anti_skid) for _ in range(2)]
         p_max = ac.friction.max_pressure  # type: ignore[union-attr]
         for th in throttles:          # takeoff thrust from brake release (or from the start speed)
@@ -260,8 +263,8 @@ class JsbsimRto:
             "normal_load_right_n", "braking_force_left_n", "braking_force_right_n", "pressure_cmd_psi")}
         for g, side in zip(gears, ("left", "right")):
             for j in range(g.n):
-                for k in ("slip", "wheel_speed_radps", "pressure_psi", "brake_mu", "brake_temp_c"):
-                    rec[f"{k}_{side}{j}"] = []
+                for k in WHEEL_COLUMNS:
+                    rec[k.format(f"{side}{j}")] = []
         e = dict(aero=0.0, prop=0.0, gear=0.0, ext=0.0, brake_applied=0.0)
         ke0 = None
         h0 = n_h.get_double_value() * FT
@@ -312,7 +315,7 @@ class JsbsimRto:
             u, w = n_u.get_double_value(), n_w.get_double_value()
             if t_brakes is not None:
                 if ke0 is None:
-                    ke0 = dict(m=n_mass.get_double_value() * 14.593903, v=vg, v2=self._speed2(),
+                    ke0 = dict(m=n_mass.get_double_value() * SLUG, v=vg, v2=self._speed2(),
                                h=n_h.get_double_value() * FT,
                                rot=sum(g.kinetic_energy() for g in gears), t=t)
                     e = dict(aero=0.0, prop=0.0, gear=0.0, ext=0.0, brake_applied=0.0)
@@ -338,14 +341,12 @@ class JsbsimRto:
             rec["normal_load_right_n"].append(loads[1])
             rec["braking_force_left_n"].append(forces[0])
             rec["braking_force_right_n"].append(forces[1])
-            rec["pressure_cmd_psi"].append(p_cmd / 6894.757293168361)
+            rec["pressure_cmd_psi"].append(p_cmd / PSI)
             for g, side in zip(gears, ("left", "right")):
                 for j, ws in enumerate(g.wheels):
-                    rec[f"slip_{side}{j}"].append(ws.slip)
-                    rec[f"wheel_speed_radps_{side}{j}"].append(ws.w)
-                    rec[f"pressure_psi_{side}{j}"].append(ws.p / 6894.757293168361)
-                    rec[f"brake_mu_{side}{j}"].append(ws.mu_brake)
-                    rec[f"brake_temp_c_{side}{j}"].append(ws.T - ZERO_C)
+                    w_id = f"{side}{j}"
+                    for k, val in zip(WHEEL_COLUMNS, (ws.slip, ws.w, ws.p / PSI, ws.mu_brake, ws.T - ZERO_C)):
+                        rec[k.format(w_id)].append(val)
             v_prev = vg
             fdm.run()
             n_steps += 1
@@ -360,14 +361,6 @@ class JsbsimRto:
                 e["ext"] += (n_fexx.get_double_value() * u + n_fexz.get_double_value() * w) * LBF * FT * dt
         wall = time.perf_counter() - wall0
         hist = pd.DataFrame(rec)
-        ren = {k: k.replace("wheel_speed_radps_", "wheel_speed_").replace("pressure_psi_", "pressure_")
-               .replace("brake_temp_c_", "brake_temp_") for k in hist.columns}
-        hist = hist.rename(columns=ren)
-        for k in list(hist.columns):
-            for pre, suf in (("wheel_speed_", "_radps"), ("pressure_l", "_psi"), ("pressure_r", "_psi"),
-                             ("brake_temp_", "_c")):
-                if k.startswith(pre) and not k.endswith(suf) and k != "pressure_cmd_psi":
-                    hist = hist.rename(columns={k: k + suf})
         return RtoResult(self._summary(gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps,
                                        n_h, n_mass, n_vg, n_sigma, t_fail), hist)
 
@@ -378,7 +371,7 @@ class JsbsimRto:
         e_brake = [ws.e_brake - b[0] for ws, b in zip(wheels, books0)]
         e_slip = sum(ws.e_slip - b[1] for ws, b in zip(wheels, books0))
         e_bear = sum(ws.e_bearing - b[2] for ws, b in zip(wheels, books0))
-        m = n_mass.get_double_value() * 14.593903
+        m = n_mass.get_double_value() * SLUG
         v_end = n_vg.get_double_value() * FT
         h_end = n_h.get_double_value() * FT
         d_ke = 0.5 * ke0["m"] * ke0["v2"] - 0.5 * m * self._speed2()
