@@ -40,6 +40,9 @@ from .units import FT, G0_FPS2, KT, LB, LBF, PSI, SLUG, ZERO_C
 IN = 0.0254
 HZ = 120.0
 NOSE, LEFT, RIGHT = 0, 1, 2
+HEADING_GAIN = 20.0      #: rudder/steering command per radian of heading error [-/rad]
+YAW_RATE_GAIN = 10.0     #: rudder/steering command per rad/s of yaw rate [-/(rad/s)]
+LATERAL_GAIN = 0.02      #: heading correction per metre off the centreline [rad/m]
 #: per-wheel history columns ({} is the wheel, e.g. "left0")
 WHEEL_COLUMNS = ("slip_{}", "wheel_speed_{}_radps", "pressure_{}_psi", "brake_mu_{}", "brake_temp_{}_c")
 
@@ -225,10 +228,16 @@ class JsbsimRto:
                                                         "velocities/w-fps", "velocities/v-fps"))
         self._speed2 = lambda: (n_u.get_double_value() ** 2 + n_v.get_double_value() ** 2
                                 + n_w.get_double_value() ** 2) * FT * FT
-        n_fax, n_faz = node("forces/fbx-aero-lbs"), node("forces/fbz-aero-lbs")
-        n_fpx, n_fpz = node("forces/fbx-prop-lbs"), node("forces/fbz-prop-lbs")
-        n_fgx, n_fgz = node("forces/fbx-gear-lbs"), node("forces/fbz-gear-lbs")
-        n_fexx, n_fexz = node("forces/fbx-external-lbs"), node("forces/fbz-external-lbs")
+        # body-axis force components of each group, for their power F . V (all three components:
+        # after an engine failure the airplane yaws, and side forces do work too)
+        groups = {g: [node(f"forces/fb{ax}-{g}-lbs") for ax in "xyz"] for g in ("aero", "prop", "gear", "external")}
+        n_psi, n_r = node("attitude/psi-rad"), node("velocities/r-rad_sec")
+        n_steer, n_rudder = node("fcs/steer-cmd-norm"), node("fcs/rudder-cmd-norm")
+        n_lon = node("position/long-gc-rad")
+
+        def lateral() -> float:
+            """East offset from the start [m] (the runway heads north): signed, from the longitude."""
+            return (n_lon.get_double_value() - lon_start) * r_earth_cos_lat
         n_h, n_mass = node("position/h-sl-ft"), node("inertia/mass-slugs")
         n_lift, n_drag = node("forces/fwz-aero-lbs"), node("forces/fwx-aero-lbs")
         n_thr = [node(f"propulsion/engine[{i}]/thrust-lbs") for i in range(2)]
@@ -265,10 +274,14 @@ class JsbsimRto:
             for j in range(g.n):
                 for k in WHEEL_COLUMNS:
                     rec[k.format(f"{side}{j}")] = []
-        e = dict(aero=0.0, prop=0.0, gear=0.0, ext=0.0, brake_applied=0.0)
+        e = dict(aero=0.0, prop=0.0, gear=0.0, external=0.0, brake_applied=0.0)
         ke0 = None
         h0 = n_h.get_double_value() * FT
         max_gs = 0.0
+        max_lat = 0.0
+        psi0 = n_psi.get_double_value()
+        lon_start = n_lon.get_double_value()
+        r_earth_cos_lat = 6_378_137.0 * math.cos(fdm["position/lat-gc-rad"])
         v_prev = v_start
         wall0 = time.perf_counter()
         n_steps = 0
@@ -312,13 +325,23 @@ class JsbsimRto:
                 forces.append(f)
                 n_roll[i].set_double_value(mu_roll[i] + (f / nl if nl > 1.0 else 0.0))
             # energy books (power of each force group along the body velocity) from this step's state
-            u, w = n_u.get_double_value(), n_w.get_double_value()
+            # the pilot keeps the airplane on the centreline: nose-wheel steering and rudder (PD on the
+            # wrapped heading error plus the lateral offset). In JSBSim a positive steering command
+            # yaws right and a positive rudder command yaws left.
+            lat = lateral()
+            d_psi = n_psi.get_double_value() - psi0
+            d_psi = math.atan2(math.sin(d_psi), math.cos(d_psi))
+            yaw_right = -HEADING_GAIN * (d_psi + LATERAL_GAIN * lat) - YAW_RATE_GAIN * n_r.get_double_value()
+            yaw_right = 1.0 if yaw_right > 1.0 else (-1.0 if yaw_right < -1.0 else yaw_right)
+            n_steer.set_double_value(yaw_right)
+            n_rudder.set_double_value(-yaw_right)
+            max_lat = max(max_lat, abs(lat))
             if t_brakes is not None:
                 if ke0 is None:
                     ke0 = dict(m=n_mass.get_double_value() * SLUG, v=vg, v2=self._speed2(),
                                h=n_h.get_double_value() * FT,
                                rot=sum(g.kinetic_energy() for g in gears), t=t)
-                    e = dict(aero=0.0, prop=0.0, gear=0.0, ext=0.0, brake_applied=0.0)
+                    e = dict(aero=0.0, prop=0.0, gear=0.0, external=0.0, brake_applied=0.0)
                     books0 = [(ws.e_brake, ws.e_slip, ws.e_bearing) for g in gears for ws in g.wheels]
                 e["brake_applied"] += sum(forces) * vg * dt
             max_gs = max(max_gs, vg)
@@ -354,15 +377,16 @@ class JsbsimRto:
             if t_brakes is not None:
                 # the forces JSBSim reports after a step are those it integrated in that step (with
                 # the friction just written); take their power with the velocity after the step
-                u, w = n_u.get_double_value(), n_w.get_double_value()
-                e["aero"] += (n_fax.get_double_value() * u + n_faz.get_double_value() * w) * LBF * FT * dt
-                e["prop"] += (n_fpx.get_double_value() * u + n_fpz.get_double_value() * w) * LBF * FT * dt
-                e["gear"] += (n_fgx.get_double_value() * u + n_fgz.get_double_value() * w) * LBF * FT * dt
-                e["ext"] += (n_fexx.get_double_value() * u + n_fexz.get_double_value() * w) * LBF * FT * dt
+                u, vv, w = n_u.get_double_value(), n_v.get_double_value(), n_w.get_double_value()
+                for key, (fx, fy, fz) in groups.items():
+                    e[key] += (fx.get_double_value() * u + fy.get_double_value() * vv
+                               + fz.get_double_value() * w) * LBF * FT * dt
         wall = time.perf_counter() - wall0
         hist = pd.DataFrame(rec)
-        return RtoResult(self._summary(gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps,
-                                       n_h, n_mass, n_vg, n_sigma, t_fail), hist)
+        summary = self._summary(gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps,
+                                n_h, n_mass, n_vg, n_sigma, t_fail)
+        summary["max_lateral_deviation_m"] = max_lat
+        return RtoResult(summary, hist)
 
     def _summary(self, gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps, n_h, n_mass,
                  n_vg, n_sigma, t_fail) -> dict[str, Any]:
@@ -380,7 +404,7 @@ class JsbsimRto:
         drag = -e["aero"]
         thrust = e["prop"]
         rolling = -e["gear"] - e["brake_applied"]
-        slope_work = e["ext"]
+        slope_work = e["external"]
         dissipated = sum(e_brake) + e_slip + e_bear + drag + rolling - thrust - slope_work
         balance = abs((d_ke + d_rot - d_pe) - dissipated) / (0.5 * ke0["m"] * ke0["v2"])
         fuse = None

@@ -32,16 +32,14 @@ def test_default_rto_stops(rto):
     assert s["peak_brake_temp_c"] > 300
 
 
-@pytest.mark.xfail(strict=True, reason="open: the coupled RTO's energy books close to about 1.6 %, not 1 %; "
-                   "the brake co-simulation's own books close to 0.02 % and a braking-free JSBSim coast to 0.04 % "
-                   "(see the issue note)")
 def test_energy_balance_within_one_percent(rto):
+    # brake heat + tire slip + bearings + drag + rolling - thrust work = energy change of the airplane
     assert rto.summary["energy_balance_rel_error"] < 0.01
 
 
-def test_energy_balance_within_two_percent(rto):
-    # what is established today (no tolerance was widened: this is the measured state)
-    assert rto.summary["energy_balance_rel_error"] < 0.02
+def test_pilot_keeps_the_centreline(rto):
+    # with one engine failed the asymmetric thrust yaws the airplane; rudder and steering hold it
+    assert rto.summary["max_lateral_deviation_m"] < 5.0
 
 
 def test_gear_loads(rto, b737):
