@@ -49,12 +49,15 @@ class GearBrakes:
     """The braked wheels of one main gear, advanced with a fixed step ``dt`` [s].
 
     Parameters: a parameter set; wheels on this gear; wear [-]; initial_temp, ambient [K];
-    alpha combined cooling coefficient [W/(m^2 K)]; surface; anti_skid on/off.
+    alpha combined cooling coefficient [W/(m^2 K)]; surface; anti_skid on/off; grouped: the
+    wheels of the gear get identical inputs (one host contact per gear, the load split evenly),
+    so they evolve identically and one is integrated for all of them (exact). ``wheels`` always
+    lists one state per real wheel (the same object repeated when grouped).
     """
 
     def __init__(self, ac: AircraftParameters, dt: float, v0: float, wheels: int = 2, wear: float = 0.0,
                  initial_temp: float = 400.0, ambient: float = 350.0, alpha: float = 100.0,
-                 surface: str = "dry", anti_skid: bool = True) -> None:
+                 surface: str = "dry", anti_skid: bool = True, grouped: bool = True) -> None:
         ac.require("heat_stack", "friction", "tire", "wheel", "actuator")
         self.dt = check("dt", dt, "s", lo=0.0, hi=0.1, lo_open=True)
         check("v0", v0, "m/s", lo=0.0)
@@ -85,7 +88,13 @@ class GearBrakes:
             self.s_hi, self.s_lo = a.target_slip + a.slip_band, a.target_slip - a.slip_band
             self.release_factor, self.reapply_rate, self.min_speed = a.release_factor, a.reapply_rate, a.min_speed
             self.sample_every = max(int(round(a.sample_time / self.dt)), 1)
-        self.wheels = [WheelState(w=v0 / self.R, T=t0) for _ in range(self.n)]
+        if grouped:
+            one = WheelState(w=v0 / self.R, T=t0)
+            self._distinct, self._count = [one], self.n
+            self.wheels = [one] * self.n
+        else:
+            self._distinct, self._count = [WheelState(w=v0 / self.R, T=t0) for _ in range(self.n)], 1
+            self.wheels = list(self._distinct)
         self.k = 0
 
     # ------------------------------------------------------------------ physics
@@ -113,7 +122,7 @@ class GearBrakes:
         self.k += 1
         v_ref = v if v > self.v_eps else self.v_eps
         total = 0.0
-        for ws in self.wheels:
+        for ws in self._distinct:
             c = min(max(cmd, 0.0), self.pmax)
             if self.anti_skid:
                 if ws.limit_rate:
@@ -128,10 +137,15 @@ class GearBrakes:
             ws.mu_brake = mu_b
             tau = self.k_tau * mu_b * ws.p + self.tau_f
             w0 = ws.w
-            # locked-wheel (stick) test at w1 = 0: sliding tire, brake able to hold?
+            # locked-wheel (stick) test at w1 = 0: sliding tire, brake able to hold? It needs at
+            # least tau >= I w0 / dt (the tire force only helps the wheel turn), so the tire is
+            # evaluated at lock only when the brake could stop the wheel within this step.
             s_lock = v / v_ref
-            mu_lock, _ = self._tire_mu(min(s_lock, 1.0), v)
-            g0 = -I * w0 / dt - mu_lock * N * R + tau
+            if tau >= I * w0 / dt:
+                mu_lock, _ = self._tire_mu(min(s_lock, 1.0), v)
+                g0 = -I * w0 / dt - mu_lock * N * R + tau
+            else:
+                g0 = -1.0
             if g0 >= 0.0:
                 w1, s, mu_t = 0.0, min(s_lock, 1.0), mu_lock
             else:
@@ -177,7 +191,7 @@ class GearBrakes:
             if sample:
                 self._decide(ws, v)
             total += force
-        return total
+        return total * self._count
 
     def _decide(self, ws: WheelState, v: float) -> None:
         if v < self.min_speed:
@@ -198,4 +212,4 @@ class GearBrakes:
 
     def kinetic_energy(self) -> float:
         """Rotary kinetic energy of the gear's wheels [J]."""
-        return sum(0.5 * self.I * ws.w ** 2 for ws in self.wheels)
+        return sum(0.5 * self.I * ws.w ** 2 for ws in self.wheels)   # one entry per real wheel

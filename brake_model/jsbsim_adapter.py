@@ -266,14 +266,13 @@ class JsbsimRto:
         t_fail = t_v1 = t_brakes = None
         x_brakes = None
         failed = False
-        rec: dict[str, list[float]] = {k: [] for k in (
-            "time_s", "position_m", "ground_speed_mps", "cas_kt", "decel_mps2", "thrust_n", "thrust_0_n",
-            "thrust_1_n", "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_left_n",
-            "normal_load_right_n", "braking_force_left_n", "braking_force_right_n", "pressure_cmd_psi")}
-        for g, side in zip(gears, ("left", "right")):
-            for j in range(g.n):
-                for k in WHEEL_COLUMNS:
-                    rec[k.format(f"{side}{j}")] = []
+        columns = ["time_s", "position_m", "ground_speed_mps", "cas_kt", "decel_mps2", "thrust_n", "thrust_0_n",
+                   "thrust_1_n", "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_left_n",
+                   "normal_load_right_n", "braking_force_left_n", "braking_force_right_n", "pressure_cmd_psi"]
+        wheel_ids = [f"{side}{j}" for g, side in zip(gears, ("left", "right")) for j in range(g.n)]
+        columns += [k.format(w) for w in wheel_ids for k in WHEEL_COLUMNS]
+        all_wheels = [ws for g in gears for ws in g.wheels]
+        rows: list[list[float]] = []       # one row per step; SI values, converted once at the end
         e = dict(aero=0.0, prop=0.0, gear=0.0, external=0.0, brake_applied=0.0)
         ke0 = None
         h0 = n_h.get_double_value() * FT
@@ -345,31 +344,15 @@ class JsbsimRto:
                     books0 = [(ws.e_brake, ws.e_slip, ws.e_bearing) for g in gears for ws in g.wheels]
                 e["brake_applied"] += sum(forces) * vg * dt
             max_gs = max(max_gs, vg)
-            # history
-            rec["time_s"].append(t)
-            rec["position_m"].append(n_x.get_double_value())
-            rec["ground_speed_mps"].append(vg)
-            rec["cas_kt"].append(vc / KT)
-            rec["decel_mps2"].append((v_prev - vg) / dt if n_steps else 0.0)
-            thr = [n.get_double_value() * LBF for n in n_thr]
-            rec["thrust_n"].append(sum(thr))
-            rec["thrust_0_n"].append(thr[0])
-            rec["thrust_1_n"].append(thr[1])
-            # JSBSim's wind-axis aerodynamic forces are [drag, side, lift], each positive as named
-            rec["drag_n"].append(n_drag.get_double_value() * LBF)
-            rec["lift_n"].append(n_lift.get_double_value() * LBF)
-            rec["spoiler_pos"].append(n_spoiler_pos.get_double_value())
-            rec["normal_load_nose_n"].append(-units[NOSE].get_body_z_force() * LBF)
-            rec["normal_load_left_n"].append(loads[0])
-            rec["normal_load_right_n"].append(loads[1])
-            rec["braking_force_left_n"].append(forces[0])
-            rec["braking_force_right_n"].append(forces[1])
-            rec["pressure_cmd_psi"].append(p_cmd / PSI)
-            for g, side in zip(gears, ("left", "right")):
-                for j, ws in enumerate(g.wheels):
-                    w_id = f"{side}{j}"
-                    for k, val in zip(WHEEL_COLUMNS, (ws.slip, ws.w, ws.p / PSI, ws.mu_brake, ws.T - ZERO_C)):
-                        rec[k.format(w_id)].append(val)
+            # history (JSBSim's wind-axis aerodynamic forces are [drag, side, lift], positive as named)
+            thr0, thr1 = n_thr[0].get_double_value() * LBF, n_thr[1].get_double_value() * LBF
+            row = [t, n_x.get_double_value(), vg, vc / KT, (v_prev - vg) / dt if n_steps else 0.0, thr0 + thr1,
+                   thr0, thr1, n_drag.get_double_value() * LBF, n_lift.get_double_value() * LBF,
+                   n_spoiler_pos.get_double_value(), -units[NOSE].get_body_z_force() * LBF, loads[0], loads[1],
+                   forces[0], forces[1], p_cmd]
+            for ws in all_wheels:
+                row += (ws.slip, ws.w, ws.p, ws.mu_brake, ws.T)
+            rows.append(row)
             v_prev = vg
             fdm.run()
             n_steps += 1
@@ -382,7 +365,11 @@ class JsbsimRto:
                     e[key] += (fx.get_double_value() * u + fy.get_double_value() * vv
                                + fz.get_double_value() * w) * LBF * FT * dt
         wall = time.perf_counter() - wall0
-        hist = pd.DataFrame(rec)
+        hist = pd.DataFrame(rows, columns=columns)
+        hist["pressure_cmd_psi"] /= PSI
+        for w_id in wheel_ids:
+            hist[f"pressure_{w_id}_psi"] /= PSI
+            hist[f"brake_temp_{w_id}_c"] -= ZERO_C
         summary = self._summary(gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps,
                                 n_h, n_mass, n_vg, n_sigma, t_fail)
         summary["max_lateral_deviation_m"] = max_lat
