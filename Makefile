@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml | $(PY)
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(VENV)/bin/brake-model demo
+	$(VENV)/bin/brake-model validate --out out/validation
 
 test: $(STAMP)
 	$(PY) -m pytest -q

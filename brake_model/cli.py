@@ -272,6 +272,30 @@ def _plot_rto(h: Any, path: Path, title: str) -> None:
     plt.close(fig)
 
 
+# ----------------------------------------------------------------------------- validate, report
+def cmd_validate(args: argparse.Namespace) -> None:
+    from .validate import run_validation
+
+    summary, out = run_validation(Path(args.out), quick=args.quick, aircraft=args.aircraft,
+                                  progress=sys.stderr.isatty() and not args.no_progress)
+    failed = summary[~summary["passed"]]
+    print(f"validation ({'quick' if args.quick else 'full'}): {int(summary['passed'].sum())} of {len(summary)} rows "
+          f"pass; report: {out / 'report.html'}")
+    if len(failed):
+        print("failing rows:")
+        for r in failed.itertuples():
+            print(f"  {r.figure}: {r.item}: paper {r.paper_value:.6g}, model {r.model_value:.6g} {r.unit} "
+                  f"(rel. error {r.rel_error:.3g}, tolerance {r.tolerance:.3g})")
+        raise SystemExit(1)
+
+
+def cmd_report(args: argparse.Namespace) -> None:
+    from .report import write_report
+
+    path = write_report(Path(args.results), Path(args.out))
+    print(f"report: {path}")
+
+
 # ----------------------------------------------------------------------------- cooling
 def cmd_cooling(args: argparse.Namespace) -> None:
     from . import thermal
@@ -428,6 +452,19 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--history", default=None, help="FILE.parquet or FILE.csv")
     r.add_argument("--plot", default=None, help="FILE.png")
     r.set_defaults(func=cmd_rto)
+
+    va = sub.add_parser("validate", help="reproduce the paper's figures and Table 3; write a report")
+    va.add_argument("--out", default="out/validation", help="output folder")
+    va.add_argument("--quick", action="store_true", help="fewer full-dynamics runs (under a minute)")
+    va.add_argument("--aircraft", default="B737-400", help="parameter set to validate (its 'as-computed' "
+                    "variant is used where the paper's heat stack is needed)")
+    va.add_argument("--no-progress", action="store_true")
+    va.set_defaults(func=cmd_validate)
+
+    rp = sub.add_parser("report", help="summary tables and plots of a history or results file")
+    rp.add_argument("results", help="RESULTS.parquet or RESULTS.csv written by this tool")
+    rp.add_argument("--out", required=True, help="output folder")
+    rp.set_defaults(func=cmd_report)
 
     a = sub.add_parser("aircraft", help="list the shipped parameter sets")
     a.add_argument("--json", action="store_true")

@@ -260,6 +260,13 @@ def _sparsity(system: System, t: float, y: np.ndarray) -> np.ndarray:
     return pattern
 
 
+SEGMENT_RHS_BUDGET = 20_000   #: RHS evaluations after which an LSODA segment is redone with BDF
+
+
+class _SegmentTooExpensive(Exception):
+    pass
+
+
 def simulate_stop(model: StopModel) -> StopResult:
     """Integrate a stop to standstill (ground speed below ``config.stop_speed``)."""
     cfg, sysm = model.config, model.system
@@ -309,12 +316,21 @@ def simulate_stop(model: StopModel) -> StopResult:
                 events.append(fn)
                 ev_owner.append(a)
         opts = {"jac_sparsity": sparsity} if sparsity is not None else {}
+        budget = [SEGMENT_RHS_BUDGET]
+
+        def rhs(tt: float, yy: np.ndarray) -> np.ndarray:
+            budget[0] -= 1
+            if budget[0] < 0:
+                raise _SegmentTooExpensive
+            return sysm.rhs(tt, yy)
         try:
-            sol = solve_ivp(sysm.rhs, (t, t_next), y, method=cfg.method, events=events, rtol=cfg.rtol, atol=atol,
+            sol = solve_ivp(rhs, (t, t_next), y, method=cfg.method, events=events, rtol=cfg.rtol, atol=atol,
                             **opts)
-        except ValueError:
-            # LSODA's interpolant can miss a crossing's bracket by round-off; BDF's does not
-            sol = solve_ivp(sysm.rhs, (t, t_next), y, method="BDF", events=events, rtol=cfg.rtol, atol=atol)
+        except (ValueError, _SegmentTooExpensive):
+            # LSODA's interpolant can miss a crossing's bracket by round-off, and LSODA can stall on a
+            # stiff kink (rate limit, stick-slip) in its non-stiff mode; BDF does neither
+            sol = solve_ivp(sysm.rhs, (t, t_next), y, method="BDF", events=events, rtol=cfg.rtol, atol=atol,
+                            jac_sparsity=sparsity if sparsity is not None else _sparsity(sysm, t, y))
         n_seg += 1
         if sol.status == -1:
             raise SolverError(f"solve_ivp ({cfg.method}) failed: {sol.message}", float(sol.t[-1]))

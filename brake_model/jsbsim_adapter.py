@@ -101,6 +101,7 @@ class RtoConditions:
     delay_spoilers: float = 1.0
     pedal_time: float = 0.4
     alpha: float = 100.0
+    brake_ambient: float | None = None     #: enclosure temperature of the brake cooling [K] (None: OAT)
     time_limit: float = 120.0
     stop_speed: float = 0.5 * KT
 
@@ -254,6 +255,8 @@ class JsbsimRto:
         n_slope.set_double_value(-weight_lbf * math.sin(c.slope))   # along +north (the heading): downhill pushes
         v_start = n_vg.get_double_value() * FT
         ambient = c.oat if c.oat is not None else float(atmosphere.isa_temperature(c.pressure_altitude))
+        if c.brake_ambient is not None:
+            ambient = check("brake_ambient", c.brake_ambient, "K", lo=0.0, lo_open=True)
         gears = [GearBrakes(ac, 1.0 / HZ, v_start, wheels=ac.airplane.braked_wheels // 2, wear=c.wear,
                             initial_temp=c.brake_temp, ambient=ambient,
                             alpha=c.alpha, surface=c.surface, anti_skid=c.anti_skid) for _ in range(2)]

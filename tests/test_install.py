@@ -18,6 +18,7 @@ def test_wheel_ships_aircraft_and_installed_copy_loads(tmp_path):
     names = zipfile.ZipFile(wheel).namelist()
     assert "brake_model/_aircraft/B737-400/parameters.toml" in names
     assert "brake_model/py.typed" in names
+    assert "brake_model/_validation/table3.py" in names and "brake_model/_validation/data/paper_values.csv" in names
     target = tmp_path / "site"
     r = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q", "--target", str(target), str(wheel)],
                        capture_output=True, text=True)

@@ -1,9 +1,9 @@
-"""Figure 4 of Daidzic (2017): V_MBE [KEAS] of the B737-400 (steel brakes) against takeoff weight
-at three pressure altitudes with standard temperatures (sigma about 1.0, 0.9, 0.8), level dry
-runway, no wind, Eq (18) with MBE = 1.97e8 ft-lbf and k = 1.005.
+"""Figure 4 of Daidzic (2017): V_MBE [KEAS] of the B737-400 (steel brakes) against takeoff mass at
+three pressure altitudes with standard temperatures (sigma about 1.0, 0.9, 0.8), level dry runway,
+no wind: Eq (18) with MBE = 1.97e8 ft-lbf and k = 1.005.
 
-``data()`` returns the curves as a DataFrame (unit-suffixed columns); ``draw(df, path)`` writes
-the figure. Run as a script to write ``fig04_vmbe.png`` into the current folder.
+``data(ctx)`` returns the curves (unit-suffixed columns), ``draw(df, path, ctx)`` the figure.
+Run as a script to write ``fig04_vmbe.png``.
 """
 from __future__ import annotations
 
@@ -14,33 +14,34 @@ import numpy as np
 import pandas as pd
 
 from brake_model.analytic import vmbe_for
-from brake_model.params import load_aircraft
-from brake_model.units import FT, KT
+from brake_model.energy import far25_735_ke_per_wheel_ft_lbf
+from brake_model.units import FT, KT, LB
 
+TITLE = "Figure 4: V_MBE against takeoff mass at three density altitudes (Eq 18)"
 ALTITUDES_FT = (0.0, 3600.0, 7500.0)
 
 
-def data(aircraft: str = "B737-400", masses_kg: np.ndarray | None = None) -> pd.DataFrame:
-    ac = load_aircraft(aircraft)
+def data(ctx=None, masses_kg: np.ndarray | None = None) -> pd.DataFrame:
+    from brake_model.params import load_aircraft
+    ac = ctx.ac if ctx is not None else load_aircraft("B737-400")
     masses = np.arange(40_000.0, 68_001.0, 1_000.0) if masses_kg is None else np.asarray(masses_kg, float)
     rows = []
     for alt in ALTITUDES_FT:
         for m in masses:
             case = vmbe_for(ac, float(m), pressure_altitude=alt * FT)
             rows.append({"pressure_altitude_ft": alt, "sigma": float(case.result.sigma), "mass_kg": m,
-                         "weight_lbf": m * 9.80665 / 4.4482216152605, "vmbe_keas": float(case.result.eas) / KT,
+                         "weight_lbf": m / LB, "vmbe_keas": float(case.result.eas) / KT,
                          "vmbe_kcas": case.cas / KT if case.cas is not None else np.nan})
     return pd.DataFrame(rows)
 
 
-def draw(df: pd.DataFrame, path: str | Path) -> Path:
+def draw(df: pd.DataFrame, path, ctx=None) -> Path:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for alt, g in df.groupby("pressure_altitude_ft"):
-        ax.plot(g["mass_kg"] / 1000, g["vmbe_keas"], lw=2,
-                label=f"PA {alt:,.0f} ft (sigma {g['sigma'].iloc[0]:.2f})")
+        ax.plot(g["mass_kg"] / 1000, g["vmbe_keas"], lw=2, label=f"PA {alt:,.0f} ft (sigma {g['sigma'].iloc[0]:.2f})")
     ax.set_xlabel("takeoff mass [t]")
     ax.set_ylabel("V_MBE [KEAS]")
     ax.set_title("Figure 4: B737-400 V_MBE (Eq 18), ISA, level runway, no wind", fontsize=10)
@@ -53,6 +54,20 @@ def draw(df: pd.DataFrame, path: str | Path) -> Path:
     return path
 
 
+def checks(df: pd.DataFrame, ctx) -> list[dict]:
+    s36 = df.loc[df.pressure_altitude_ft == 3600, "sigma"].iloc[0]
+    s75 = df.loc[df.pressure_altitude_ft == 7500, "sigma"].iloc[0]
+    sl = df[df.pressure_altitude_ft == 0]
+    exp = np.polyfit(np.log(sl["mass_kg"]), np.log(sl["vmbe_keas"]), 1)[0]
+    return [
+        ctx.row("Design MBE of the B737-400 [J]", "design_mbe", ctx.ac.airplane.design_mbe, "printed_rounded"),
+        ctx.row("Eq (1): 150,000 lbf at 170 kt, 4 wheels", "eq1_ke_per_wheel",
+                far25_735_ke_per_wheel_ft_lbf(150_000, 170, 4), "printed_rounded"),
+        ctx.row("ISA density ratio at 3,600 ft", "sigma_3600ft", s36, "sigma_rounded"),
+        ctx.row("ISA density ratio at 7,500 ft", "sigma_7500ft", s75, "sigma_rounded"),
+        ctx.row("Model V_MBE weight exponent (power fit)", "vmbe_weight_exponent_model", exp, "printed_exact"),
+    ]
+
+
 if __name__ == "__main__":
-    out = Path(sys.argv[1]) if len(sys.argv) > 1 else Path("fig04_vmbe.png")
-    print(draw(data(), out))
+    print(draw(data(), Path(sys.argv[1]) if len(sys.argv) > 1 else Path("fig04_vmbe.png")))

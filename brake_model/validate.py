@@ -1,0 +1,206 @@
+"""``brake-model validate``: reproduce the paper's Figures 4-10, A1, A2, B2 and Table 3 with this
+project's models, compare with the printed values, and write a report.
+
+Each figure is one script under ``validation/`` (shipped in the wheel as ``brake_model/_validation``)
+with ``data(ctx) -> DataFrame``, ``draw(df, path, ctx)`` and optionally ``checks(df, ctx)`` (rows of
+the summary) and ``notes(df, ctx)`` (markdown for the report). Printed paper values live in
+``validation/data/paper_values.csv`` and tolerances with their rationale in
+``validation/tolerances.py``.
+
+Output: one PNG per figure, ``summary.csv`` (item, paper_value, model_value, unit, rel_error,
+tolerance, passed, note), ``report.md`` and ``report.html`` (figures embedded). Exit status 0 when
+every row passes, 1 otherwise.
+"""
+from __future__ import annotations
+
+import base64
+import html
+import importlib.util
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import ModuleType
+from typing import Any, Callable
+
+import numpy as np
+import pandas as pd
+
+from .params import AircraftParameters, load_aircraft
+
+SCRIPTS = ("fig04_vmbe", "fig05_afm_comparison", "fig06_wind_slope", "fig07_new_brakes", "fig08_worn_brakes",
+           "table3", "fig09_cooling", "fig10_energy_budget", "figA1_slip_curve", "figA2_friction_speed",
+           "figB2_fade")
+
+
+def validation_dir() -> Path:
+    """The validation scripts: the wheel's copy, else ``validation/`` of a source checkout."""
+    shipped = Path(__file__).resolve().parent / "_validation"
+    return shipped if shipped.is_dir() else Path(__file__).resolve().parent.parent / "validation"
+
+
+def load_script(name: str) -> ModuleType:
+    path = validation_dir() / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"brake_model_validation_{name}", path)
+    if spec is None or spec.loader is None:
+        raise FileNotFoundError(path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@dataclass
+class Context:
+    """What every figure script gets: the parameter sets, the printed values, quick/full, a cache."""
+
+    aircraft: str = "B737-400"
+    quick: bool = False
+    cache: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        self.ac: AircraftParameters = load_aircraft(self.aircraft)
+        self.ac_paper: AircraftParameters = load_aircraft(_variant(self.aircraft, "as-computed"))
+        vdir = validation_dir()
+        pv = pd.read_csv(vdir / "data" / "paper_values.csv", comment="#")
+        self.paper = {r.key: (float(r.value), r.unit, r.where) for r in pv.itertuples()}
+        tol = load_script("tolerances")
+        self.tolerances: dict[str, tuple[float, str]] = tol.TOLERANCES
+
+    def cached(self, key: str, fn: Callable[[], Any]) -> Any:
+        if key not in self.cache:
+            self.cache[key] = fn()
+        return self.cache[key]
+
+    def row(self, item: str, paper_key: str, model_value: float, tolerance: str, note: str = "",
+            kind: str = "rel", unit: str | None = None) -> dict[str, Any]:
+        """A summary row against a printed value (``kind`` "rel", or "le"/"ge": model <= / >= paper)."""
+        p, u, where = self.paper[paper_key]
+        tol = self.tolerances[tolerance][0]
+        rel = abs(model_value - p) / abs(p) if p != 0 else abs(model_value)
+        if kind == "rel":
+            passed = bool(rel <= tol)
+        elif kind == "le":
+            passed = bool(model_value <= p)
+        elif kind == "ge":
+            passed = bool(model_value >= p)
+        else:
+            raise ValueError(kind)
+        return {"item": item, "paper_value": p, "model_value": float(model_value), "unit": unit or u,
+                "rel_error": float(rel), "tolerance": tol if kind == "rel" else np.nan, "passed": passed,
+                "note": (note + "; " if note else "") + f"paper: {where}" + ("" if kind == "rel" else
+                        f"; check: model {'<=' if kind == 'le' else '>='} paper")}
+
+
+def _variant(spec: str, variant: str) -> str:
+    base = spec.split(":")[0] if not Path(spec).is_file() else spec
+    return f"{base}:{variant}"
+
+
+def _md_table(df: pd.DataFrame, floatfmt: str = "{:.6g}") -> str:
+    cols = list(df.columns)
+    out = ["| " + " | ".join(map(str, cols)) + " |", "|" + "---|" * len(cols)]
+    for _, r in df.iterrows():
+        cells = []
+        for c in cols:
+            v = r[c]
+            cells.append(floatfmt.format(v) if isinstance(v, (float, np.floating)) and np.isfinite(v) else
+                         ("" if isinstance(v, float) and not np.isfinite(v) else str(v)))
+        out.append("| " + " | ".join(cells) + " |")
+    return "\n".join(out)
+
+
+def run_validation(out: Path, quick: bool = False, aircraft: str = "B737-400", progress: bool = True) -> tuple[
+        pd.DataFrame, Path]:
+    """Run every figure script; write figures, summary.csv, report.md and report.html into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    ctx = Context(aircraft=aircraft, quick=quick)
+    rows: list[dict[str, Any]] = []
+    sections: list[tuple[str, str, Path, str, pd.DataFrame]] = []
+    bar = _progress(len(SCRIPTS), progress)
+    t0 = time.perf_counter()
+    for name in SCRIPTS:
+        if bar is not None:
+            bar.set_description(name)
+        mod = load_script(name)
+        df = mod.data(ctx)
+        png = out / f"{name}.png"
+        mod.draw(df, png, ctx)
+        checks = mod.checks(df, ctx) if hasattr(mod, "checks") else []
+        for r in checks:
+            r["figure"] = name
+        rows += checks
+        notes = mod.notes(df, ctx) if hasattr(mod, "notes") else ""
+        sections.append((name, getattr(mod, "TITLE", name), png, notes, pd.DataFrame(checks)))
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    summary = pd.DataFrame(rows, columns=["figure", "item", "paper_value", "model_value", "unit", "rel_error",
+                                          "tolerance", "passed", "note"])
+    summary[["item", "paper_value", "model_value", "unit", "rel_error", "tolerance", "passed", "note"]].to_csv(
+        out / "summary.csv", index=False)
+    elapsed = time.perf_counter() - t0
+    _write_reports(out, ctx, summary, sections, elapsed)
+    return summary, out
+
+
+def _progress(n: int, on: bool):
+    if not on:
+        return None
+    try:
+        from tqdm import tqdm
+    except ImportError:
+        return None
+    return tqdm(total=n, unit="figure", leave=False)
+
+
+def _inconsistencies() -> pd.DataFrame:
+    return pd.read_csv(validation_dir() / "data" / "inconsistencies.csv", comment="#")
+
+
+DEVIATIONS = [
+    "Table 2 as printed (rho = 7,780 kg/m^3, c = 480 J/kgK) gives peaks about 3 % below Table 3; the "
+    "variant 'as-computed' (rho c = 3.6e6 J/m^3K) matches them. Both are shown.",
+    "The paper's 170 kt is 87.51 m/s (a 6,080 ft knot); the tool's knot is the international knot.",
+    "The dynamic model sends 10-15 % of the energy into tire slip and 8 % into drag (max-manual stop, paper "
+    "tire): its peaks are well below the analytic ones, which put everything into the brakes.",
+    "With the paper's tire (mu_peak about 0.52 at 170 kt) maximum braking is tire-limited, so fade hardly "
+    "lengthens the stop; Table 3's 5.6 versus 5.0 m/s^2 are the paper's assumptions.",
+    "The AFM points of Figures 5 and 6 are only drawn in the paper; they are not digitised here (the "
+    "paper's statements about them are compared instead).",
+    "Eq (11) moves braking load onto the nose gear: the main-gear share falls under braking.",
+]
+
+
+def _write_reports(out: Path, ctx: Context, summary: pd.DataFrame, sections, elapsed: float) -> None:
+    n_pass = int(summary["passed"].sum())
+    head = (f"# Validation against Daidzic (2017)\n\nParameter set `{ctx.aircraft}` (and its `as-computed` "
+            f"heat stack); {'quick' if ctx.quick else 'full'} run in {elapsed:.1f} s. "
+            f"**{n_pass} of {len(summary)} rows pass.**\n")
+    md = [head, "## Summary\n", _md_table(summary.drop(columns=["note"])), ""]
+    h = [f"<html><head><meta charset='utf-8'><title>brake-model validation</title><style>"
+         "body{font-family:sans-serif;max-width:1100px;margin:auto} table{border-collapse:collapse;font-size:13px}"
+         "td,th{border:1px solid #ccc;padding:3px 6px} .fail{background:#fdd}</style></head><body>",
+         f"<h1>Validation against Daidzic (2017)</h1><p>Parameter set <code>{html.escape(ctx.aircraft)}</code>; "
+         f"{'quick' if ctx.quick else 'full'} run in {elapsed:.1f} s. <b>{n_pass} of {len(summary)} rows pass."
+         "</b></p><h2>Summary</h2>", summary.to_html(index=False, float_format=lambda v: f"{v:.6g}")]
+    for name, title, png, notes, checks in sections:
+        md += [f"## {title}\n", f"![{name}]({png.name})\n"]
+        h += [f"<h2>{html.escape(title)}</h2>"]
+        if png.exists():
+            b64 = base64.b64encode(png.read_bytes()).decode()
+            h.append(f"<img src='data:image/png;base64,{b64}' style='max-width:100%'>")
+        if len(checks):
+            tbl = checks[["item", "paper_value", "model_value", "unit", "rel_error", "passed"]]
+            md += [_md_table(tbl), ""]
+            h.append(tbl.to_html(index=False, float_format=lambda v: f"{v:.6g}"))
+        if notes:
+            md += [notes, ""]
+            h.append("<pre>" + html.escape(notes) + "</pre>")
+    inc = _inconsistencies()
+    md += ["## The paper's inconsistencies\n", _md_table(inc), "", "## Deviations of this model from the paper\n"]
+    md += [f"- {d}" for d in DEVIATIONS]
+    h += ["<h2>The paper's inconsistencies</h2>", inc.to_html(index=False),
+          "<h2>Deviations of this model from the paper</h2><ul>"]
+    h += [f"<li>{html.escape(d)}</li>" for d in DEVIATIONS] + ["</ul></body></html>"]
+    (out / "report.md").write_text("\n".join(md) + "\n")
+    (out / "report.html").write_text("\n".join(h))

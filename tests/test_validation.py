@@ -1,0 +1,68 @@
+"""The validation suite (issue 5): `validate --quick` passes, can fail, and the notebook runs."""
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def quick(tmp_path_factory):
+    out = tmp_path_factory.mktemp("validation")
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "validate", "--quick", "--out", str(out),
+                        "--no-progress"], capture_output=True, text=True, timeout=300)
+    return r, out
+
+
+def test_quick_validation_passes(quick):
+    r, out = quick
+    assert r.returncode == 0, r.stdout + r.stderr
+    s = pd.read_csv(out / "summary.csv")
+    assert list(s.columns) == ["item", "paper_value", "model_value", "unit", "rel_error", "tolerance", "passed", "note"]
+    assert len(s) >= 30 and s["passed"].all()
+    for name in ("fig04_vmbe", "fig05_afm_comparison", "fig06_wind_slope", "fig07_new_brakes", "fig08_worn_brakes",
+                 "table3", "fig09_cooling", "fig10_energy_budget", "figA1_slip_curve", "figA2_friction_speed",
+                 "figB2_fade"):
+        assert (out / f"{name}.png").stat().st_size > 10_000
+    md = (out / "report.md").read_text()
+    assert "The paper's inconsistencies" in md and "118.86" in md and "Deviations" in md
+    assert "data:image/png;base64" in (out / "report.html").read_text()
+
+
+def test_validation_can_fail(tmp_path):
+    # a heat stack with 10 % more specific heat: Table 3's peaks move beyond their tolerances
+    text = (ROOT / "aircraft" / "B737-400" / "parameters.toml").read_text()
+    bad = tmp_path / "parameters.toml"
+    bad.write_text(text.replace("specific_heat_j_kgk = 480", "specific_heat_j_kgk = 528"))
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "validate", "--quick", "--out", str(tmp_path / "o"),
+                        "--aircraft", str(bad), "--no-progress"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 1, r.stdout + r.stderr
+    assert "failing rows" in r.stdout and "peak" in r.stdout
+    s = pd.read_csv(tmp_path / "o" / "summary.csv")
+    assert not s["passed"].all()
+
+
+def test_report_of_a_history(tmp_path):
+    h = tmp_path / "h.csv"
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "stop", "--model", "dynamic", "--aircraft", "B737-400",
+                        "--mass-kg", "60000", "--speed-kt", "140", "--history", str(h), "--json"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli", "report", str(h), "--out", str(tmp_path / "rep")],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    md = (tmp_path / "rep" / "report.md").read_text()
+    assert "brake_temp_0_c" in md and "| C |" in md.replace("| C | ", "| C |")
+    assert any(p.suffix == ".png" for p in (tmp_path / "rep").iterdir())
+
+
+@pytest.mark.slow
+def test_notebook_runs():
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    nb = nbformat.read(ROOT / "validation" / "validation.ipynb", as_version=4)
+    assert all(not c.get("outputs") for c in nb.cells if c.cell_type == "code")   # committed without outputs
+    nbclient.NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(ROOT)}}).execute()

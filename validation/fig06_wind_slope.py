@@ -1,0 +1,108 @@
+"""Figure 6 of Daidzic (2017): V_MBE at about 3,600 ft with a 10 kt tailwind and a 2 % downslope,
+individually and combined: Eq (18) against the B737-400 AFM correction rules that the text quotes
+(+3 kt per 10 kt headwind, -20 kt per 10 kt tailwind, +2 kt per 1 % uphill, -5 kt per 1 % downhill).
+
+The slope acts over either the braking length (about 2,250 ft, the paper's figure) or the whole
+accelerate-stop distance, which this script takes from the JSBSim RTO of each mass (V1 = the level
+V_MBE, engine failure 4 kt before). The paper found the braking length gives higher V_MBE than the
+AFM and the full ASD "came very close".
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from brake_model.analytic import vmbe_for
+from brake_model.units import FT, KT
+
+TITLE = "Figure 6: tailwind and 2 % downslope at 3,600 ft, Eq (18) against the AFM rules"
+PA = 3600.0 * FT
+L_BRAKING = 2250.0 * FT
+
+
+def _asd(ctx, mass: float) -> float:
+    def run() -> float:
+        from brake_model.jsbsim_adapter import RtoConditions, run_rto
+        v1 = vmbe_for(ctx.ac, mass, pressure_altitude=PA).cas
+        r = run_rto(ctx.ac, RtoConditions(mass=mass, v1=v1, vef=v1 - 4 * KT, pressure_altitude=PA))
+        return float(r.summary["accelerate_stop_distance_m"])
+    return ctx.cached(f"asd_{mass}", run)
+
+
+def data(ctx) -> pd.DataFrame:
+    masses = np.arange(40_000.0, 68_001.0, 2_000.0)
+    asd_m = (50_000.0, 68_000.0) if ctx.quick else (40_000.0, 50_000.0, 60_000.0, 68_000.0)
+    asd = np.interp(masses, asd_m, [_asd(ctx, m) for m in asd_m])
+    rows = []
+    for m, L in zip(masses, asd):
+        def v(**kw):
+            return float(vmbe_for(ctx.ac, float(m), pressure_altitude=PA, **kw).result.eas) / KT
+        level = v()
+        rows.append({"mass_kg": m, "asd_m": L, "level_keas": level,
+                     "tw10_far_keas": v(headwind=-10 * KT),
+                     "tw10_afm_factor_keas": v(headwind=-10 * KT, tailwind_factor=2.0),
+                     "hw10_far_keas": v(headwind=10 * KT),
+                     "hw10_afm_factor_keas": v(headwind=10 * KT, headwind_factor=0.3),
+                     "down2_braking_keas": v(slope=-0.02, braking_length=L_BRAKING),
+                     "down2_asd_keas": v(slope=-0.02, braking_length=L),
+                     "up1_asd_keas": v(slope=0.01, braking_length=L),
+                     "tw10_down2_asd_keas": v(headwind=-10 * KT, slope=-0.02, braking_length=L),
+                     "afm_tw10_keas": level - 20.0, "afm_down2_keas": level - 10.0,
+                     "afm_tw10_down2_keas": level - 30.0})
+    return pd.DataFrame(rows)
+
+
+def draw(df: pd.DataFrame, path, ctx=None) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 5.2))
+    t = df["mass_kg"] / 1000
+    ax.plot(t, df["level_keas"], "k", lw=2, label="level, no wind (Eq 18)")
+    ax.plot(t, df["tw10_far_keas"], "C0", label="10 kt tailwind, 150 % (Eq 18)")
+    ax.plot(t, df["afm_tw10_keas"], "C0:", label="10 kt tailwind, AFM rule (-20 kt)")
+    ax.plot(t, df["down2_braking_keas"], "C1", label="2 % downslope over 2,250 ft (Eq 18)")
+    ax.plot(t, df["down2_asd_keas"], "C1--", label="2 % downslope over the whole ASD (Eq 18, JSBSim ASD)")
+    ax.plot(t, df["afm_down2_keas"], "C1:", label="2 % downslope, AFM rule (-10 kt)")
+    ax.plot(t, df["tw10_down2_asd_keas"], "C2--", label="tailwind + downslope over ASD (Eq 18)")
+    ax.plot(t, df["afm_tw10_down2_keas"], "C2:", label="tailwind + downslope, AFM rules")
+    ax.set_xlabel("takeoff mass [t]")
+    ax.set_ylabel("V_MBE [KEAS]")
+    ax.set_title("Figure 6: B737-400 V_MBE at 3,600 ft, tailwind and downslope", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return Path(path)
+
+
+def checks(df: pd.DataFrame, ctx) -> list[dict]:
+    r = df[df.mass_kg == 68_000.0].iloc[0]
+    lvl = r["level_keas"]
+    return [
+        ctx.row("Tailwind 10 kt with the AFM's 200 % factor, dV [kt]", "afm_tailwind_per_10kt",
+                r["tw10_afm_factor_keas"] - lvl, "afm_rule", "Eq (18) in KEAS at sigma 0.90, 68 t"),
+        ctx.row("Headwind 10 kt with the AFM's 30 % credit, dV [kt]", "afm_headwind_per_10kt",
+                r["hw10_afm_factor_keas"] - lvl, "afm_rule", "Eq (18) in KEAS at sigma 0.90, 68 t"),
+        # The paper does not say which ASDA it used; it found the full ASDA "came very close" and the
+        # braking length gave higher V_MBE. Checked here: the AFM rule lies between the two lengths.
+        ctx.row("2 % downslope over the whole ASD: V_MBE at or below the AFM rule, dV per 1 % [kt]",
+                "afm_downslope_per_pct", (r["down2_asd_keas"] - lvl) / 2, "afm_rule",
+                f"ASD {r['asd_m']:.0f} m from the JSBSim RTO; {((r['down2_asd_keas'] - lvl) / 2 / -5 - 1):+.0%} "
+                "from the AFM rule", kind="le"),
+        ctx.row("2 % downslope over the braking length: V_MBE above the AFM rule, dV per 1 % [kt]",
+                "afm_downslope_per_pct", (r["down2_braking_keas"] - lvl) / 2, "afm_rule",
+                "the paper: 'resulted in higher MBE speeds than the AFM'", kind="ge"),
+    ]
+
+
+def notes(df: pd.DataFrame, ctx) -> str:
+    r = df[df.mass_kg == 68_000.0].iloc[0]
+    lvl = r["level_keas"]
+    return (f"At 68 t: level {lvl:.1f} KEAS; 10 kt tailwind (FAR 150 %) {r['tw10_far_keas'] - lvl:+.1f} kt; "
+            f"2 % downslope over 2,250 ft {r['down2_braking_keas'] - lvl:+.1f} kt, over the ASD "
+            f"({r['asd_m']:.0f} m) {r['down2_asd_keas'] - lvl:+.1f} kt; 1 % upslope over the ASD "
+            f"{r['up1_asd_keas'] - lvl:+.1f} kt (AFM rule +2 kt: the AFM gives less credit than the physics).")

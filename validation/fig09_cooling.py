@@ -1,0 +1,57 @@
+"""Figure 9 of Daidzic (2017): brake cooling from 800 C with a 100 C enclosure for several cooling
+efficiencies, Eq (C12); the B737-400 heat stack gives D = 0.002, 0.001, 0.0005 1/s for 100, 50 and
+25 W/m^2K. Half-times follow (C14) with temperatures in Celsius, as the paper does."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from brake_model import thermal
+from brake_model.analytic import decay_constant_for
+
+TITLE = "Figure 9: brake cooling for several cooling efficiencies (C12)"
+T_FROM, T_AMB = 800.0, 100.0
+
+
+def data(ctx) -> pd.DataFrame:
+    t = np.linspace(0.0, 120 * 60.0, 241)
+    rows = []
+    for h in (100.0, 50.0, 25.0, 10.0):
+        d = decay_constant_for(ctx.ac, h)
+        for tt in t:
+            rows.append({"h_w_m2k": h, "d_per_s": d, "time_min": tt / 60,
+                         "temp_c": float(thermal.cooling_temperature(tt, T_FROM, T_AMB, d))})
+    return pd.DataFrame(rows)
+
+
+def draw(df: pd.DataFrame, path, ctx=None) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for h, g in df.groupby("h_w_m2k", sort=False):
+        ax.plot(g.time_min, g.temp_c, label=f"{h:.0f} W/m^2K (D = {g.d_per_s.iloc[0]:.4f} 1/s)")
+    ax.axhline(400, color="0.6", ls=":", lw=1)
+    ax.axhline(200, color="0.6", ls=":", lw=1)
+    ax.set_xlabel("time [min]")
+    ax.set_ylabel("heat-stack temperature [C]")
+    ax.set_title("Figure 9: cooling from 800 C, enclosure 100 C", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return Path(path)
+
+
+def checks(df: pd.DataFrame, ctx) -> list[dict]:
+    return [
+        ctx.row("Half-time from 800 C, D = 0.001 [min]", "cool_half_d001",
+                float(thermal.half_time(T_FROM, T_AMB, 0.001)) / 60, "cooling_minutes"),
+        ctx.row("800 -> 400 C at D = 0.0005 [min] ('over 28')", "cool_800_400_d0005",
+                float(thermal.cooling_time(T_FROM, 400, T_AMB, 0.0005)) / 60, "cooling_minutes"),
+        ctx.row("800 -> 200 C at D = 0.0005 [min]", "cool_800_200_d0005",
+                float(thermal.cooling_time(T_FROM, 200, T_AMB, 0.0005)) / 60, "cooling_minutes"),
+    ]

@@ -1,0 +1,57 @@
+"""Figure 10 of Daidzic (2017): brake energies against the initial heat-stack temperature for several
+wear states, Eq (24): ABE = MBE - RBE - TBE, with lines of slope M_B(w) c_B. The heat-stack limit is
+derived from the design MBE (T_max = T_ref + MBE / (M_B c_B))."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from brake_model import sensitivity
+from brake_model.analytic import energy_budget
+from brake_model.units import ZERO_C
+
+TITLE = "Figure 10: available brake energy against brake temperature and wear (Eq 24)"
+
+
+def data(ctx) -> pd.DataFrame:
+    ac = ctx.ac
+    t_ref, t_max = ac.airplane.mbe_reference_brake_temp, ac.max_heat_stack_temp
+    rows = []
+    for wear in (0.0, 0.5, 1.0):
+        for ti in np.linspace(t_ref, t_max - 1.0, 60):
+            b = energy_budget(ac, wear, float(ti))
+            rows.append({"wear": wear, "brake_temp_c": ti - ZERO_C, "mbe_j": b.mbe, "rbe_j": b.rbe,
+                         "abe_j": b.abe, "abe_after_taxi_5mj_j": b.abe - 5e6})
+    return pd.DataFrame(rows)
+
+
+def draw(df: pd.DataFrame, path, ctx=None) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for wear, g in df.groupby("wear"):
+        ax.plot(g.brake_temp_c, g.abe_j / 1e6, label=f"ABE, wear {wear:.0%}")
+        ax.plot(g.brake_temp_c, g.abe_after_taxi_5mj_j / 1e6, ls=":", color=ax.lines[-1].get_color(),
+                label=f"ABE after 5 MJ taxi, wear {wear:.0%}")
+    ax.set_xlabel("initial heat-stack temperature [C]")
+    ax.set_ylabel("available brake energy [MJ]")
+    ax.set_title("Figure 10: ABE = MBE - RBE - TBE, B737-400", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return Path(path)
+
+
+def checks(df: pd.DataFrame, ctx) -> list[dict]:
+    d23 = sensitivity.temperature_rise_change(-0.2667)
+    return [
+        ctx.row("Eq (20) example, V_MBE change (linearised)", "eq20_vmbe_change",
+                sensitivity.vmbe_change(-0.20, -0.20, -0.06), "printed_exact"),
+        ctx.row("Eq (23) example, 800 C rise with 26.67 % mass loss (linearised) [C]", "eq23_linear_final",
+                800 * (1 + d23), "printed_exact"),
+    ]

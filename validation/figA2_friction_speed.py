@@ -1,0 +1,44 @@
+"""Figure A2 of Daidzic (2017): tire-runway friction mu(s, v) = f(s) exp(-C4 v), Eq (A4), on dry
+asphalt (C4 = 0.0075 s/m) for several ground speeds, and the linear form (A5) for comparison."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from brake_model.tire import fit_burckhardt
+
+TITLE = "Figure A2: friction coefficient against slip and speed (A4)"
+
+
+def data(ctx) -> pd.DataFrame:
+    ti = ctx.ac.tire
+    dry = ti.surface("dry")
+    curve = fit_burckhardt(ti.peak_slip, ti.sliding_ratio)
+    s = np.linspace(0.0, 1.0, 101)
+    rows = []
+    for v in (0.0, 20.0, 40.0, 60.0, 80.0, 100.0):
+        for si, mu, lin in zip(s, curve.mu(s, v, dry.speed_decay, dry.peak_mu),
+                               curve.mu_linear(s, v, dry.peak_mu, dry.speed_decay)):
+            rows.append({"speed_mps": v, "slip": si, "mu": mu, "mu_linear_a5": lin})
+    return pd.DataFrame(rows)
+
+
+def draw(df: pd.DataFrame, path, ctx=None) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for v, g in df.groupby("speed_mps"):
+        line, = ax.plot(g.slip, g.mu, label=f"{v:.0f} m/s ({v / 0.514444:.0f} kt)")
+        ax.plot(g.slip, g.mu_linear_a5, ":", color=line.get_color(), lw=1)
+    ax.set_xlabel("longitudinal slip s [-]")
+    ax.set_ylabel("mu(s, v) [-]")
+    ax.set_title("Figure A2: dry asphalt, (A4) solid, (A5) dotted", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return Path(path)

@@ -1,0 +1,127 @@
+"""Table 3 of Daidzic (2017): the B737-400's RTO at 68 t from 170 kt (87.51 m/s) with new and fully
+worn brakes, 126.85 C initial brake temperature, compared with every model of this project:
+
+- analytic (C11) with the heat stack as the paper computed (rho c = 3.6e6) and with Table 2 as printed;
+- the dynamic model in the analytic model's assumptions (autobrake 5.6 m/s^2, no slip, no drag, no
+  thrust, ideal actuator; wheel inertia so that k = 1.005): it must reproduce the analytic numbers;
+- the dynamic model with full physics (autobrake 5.6 m/s^2; and maximum manual braking);
+- the JSBSim RTO started at 170 kt with maximum manual braking.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+
+from brake_model.analytic import stop_for
+from brake_model.dynamic import DynamicConfig, run_stop
+from brake_model.units import FT, KT, ZERO_C
+
+TITLE = "Table 3: 68 t from 170 kt, new and worn brakes, every model against the paper"
+V0, M = 87.51, 68_000.0
+T0, TINF = 400.0, 350.0
+LIMIT = dict(braking="autobrake", tire="rigid", actuator="ideal", aero=False, rolling=False, bearings=False,
+             thrust="none", spoilers=False, anti_skid=False)
+
+
+def _row(model: str, wear: float, time_s: float, dist_m: float, peak_c: float, decel: float) -> dict:
+    return {"model": model, "condition": "new" if wear == 0 else "worn", "braking_time_s": time_s,
+            "braking_distance_ft": dist_m / FT, "peak_temp_c": peak_c, "temp_rise_c": peak_c - (T0 - ZERO_C),
+            "mean_decel_mps2": decel}
+
+
+def data(ctx) -> pd.DataFrame:
+    rows = []
+    for wear, decel_time in ((0.0, 5.6), (1.0, 5.0)):
+        rows.append(_row("paper", wear, *((15.62, 2243.37 * FT, 880.55, 5.6) if wear == 0 else
+                                         (17.51, 2512.58 * FT, 1148.59, 5.0))))
+        for label, ac in (("analytic, as computed", ctx.ac_paper), ("analytic, Table 2", ctx.ac)):
+            kin = stop_for(ac, M, V0, decel_time, wear, T0, TINF).stop
+            hot = stop_for(ac, M, V0, 5.6, wear, T0, TINF).stop
+            rows.append(_row(label, wear, kin.stop_time, kin.stop_distance, hot.peak_temperature - ZERO_C, decel_time))
+            if wear == 1.0:
+                rows.append(_row(label + " (5.0 m/s^2 history)", wear, kin.stop_time, kin.stop_distance,
+                                 kin.peak_temperature - ZERO_C, 5.0))
+        inertia = (ctx.ac.airplane.k - 1) * M * ctx.ac.tire.dynamic_radius ** 2 / ctx.ac.airplane.braked_wheels
+        lim = run_stop(ctx.ac_paper, M, V0, DynamicConfig(wear=wear, initial_temp=T0, ambient=TINF,
+                                                          wheel_inertia=inertia, **LIMIT)).summary
+        tail = (0.5 * KT) ** 2 / (2 * 5.6)   # the run ends at 0.5 kt
+        rows.append(_row("dynamic, analytic limit (as computed)", wear, lim["stop_time_s"],
+                         lim["stop_distance_m"] + tail, lim["peak_temp_c"], lim["mean_decel_mps2"]))
+        for label, ac, cfg in (("dynamic, autobrake 5.6, full physics (as computed)", ctx.ac_paper,
+                                DynamicConfig(braking="autobrake", wear=wear, initial_temp=T0, ambient=TINF)),
+                               ("dynamic, max manual, full physics (Table 2)", ctx.ac,
+                                DynamicConfig(braking="max-manual", wear=wear, initial_temp=T0, ambient=TINF))):
+            s = run_stop(ac, M, V0, cfg).summary
+            rows.append(_row(label, wear, s["stop_time_s"], s["stop_distance_m"], s["peak_temp_c"],
+                             s["mean_decel_mps2"]))
+        try:
+            from brake_model.jsbsim_adapter import RtoConditions, run_rto
+            r = run_rto(ctx.ac, RtoConditions(mass=M, v1=V0, start_speed=V0 - 0.5 * KT, wear=wear, brake_temp=T0,
+                                              brake_ambient=TINF)).summary
+            rows.append(_row("JSBSim RTO, max manual (Table 2)", wear, r["stop_time_s"], r["braking_distance_m"],
+                             r["peak_brake_temp_c"], r["brakes_on_ground_speed_kt"] * KT / r["stop_time_s"]))
+        except ImportError:
+            pass
+    return pd.DataFrame(rows)
+
+
+def draw(df: pd.DataFrame, path, ctx=None) -> Path:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    # each panel has its own rows (the worn case adds the 5.0 m/s^2 histories): no shared y axis
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5))
+    for ax, cond in zip(axes, ("new", "worn")):
+        g = df[(df.condition == cond) & (df.model != "paper")]
+        paper = df[(df.condition == cond) & (df.model == "paper")]["peak_temp_c"].iloc[0]
+        ax.barh(range(len(g)), g["peak_temp_c"], color="C0")
+        ax.axvline(paper, color="C3", lw=2, label=f"paper (Table 3): {paper:.2f} C")
+        ax.set_yticks(range(len(g)))
+        ax.set_yticklabels(g["model"], fontsize=7)
+        ax.set_xlabel("peak heat-stack temperature [C]")
+        ax.set_title(f"{cond} brakes", fontsize=10)
+        ax.legend(fontsize=8, loc="lower right")
+        ax.grid(True, axis="x", alpha=0.3)
+    fig.suptitle("Table 3: 68 t, 170 kt, peak heat-stack temperature by model", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return Path(path)
+
+
+def checks(df: pd.DataFrame, ctx) -> list[dict]:
+    def v(model, cond, col):
+        return float(df[(df.model == model) & (df.condition == cond)][col].iloc[0])
+    ac, t2, lim = "analytic, as computed", "analytic, Table 2", "dynamic, analytic limit (as computed)"
+    rows = [
+        ctx.row("New: braking time [s]", "t3_new_time", v(ac, "new", "braking_time_s"), "table3_kinematics"),
+        ctx.row("New: braking distance [ft]", "t3_new_distance", v(ac, "new", "braking_distance_ft"), "table3_kinematics"),
+        ctx.row("New: peak, as computed [C]", "t3_new_peak", v(ac, "new", "peak_temp_c"), "table3_as_computed"),
+        ctx.row("New: temperature rise, as computed [K]", "t3_new_rise", v(ac, "new", "temp_rise_c"), "table3_as_computed"),
+        ctx.row("New: peak, Table 2 as printed [C]", "t3_new_peak", v(t2, "new", "peak_temp_c"), "table3_table2"),
+        ctx.row("Worn: braking time at 5.0 m/s^2 [s]", "t3_worn_time", v(ac, "worn", "braking_time_s"), "table3_kinematics"),
+        ctx.row("Worn: braking distance at 5.0 m/s^2 [ft]", "t3_worn_distance", v(ac, "worn", "braking_distance_ft"),
+                "table3_kinematics"),
+        ctx.row("Worn: peak, as computed, 5.6 m/s^2 history [C]", "t3_worn_peak", v(ac, "worn", "peak_temp_c"),
+                "table3_as_computed"),
+        ctx.row("Worn: temperature rise, as computed [K]", "t3_worn_rise", v(ac, "worn", "temp_rise_c"),
+                "table3_as_computed"),
+        ctx.row("Worn: peak, Table 2 as printed, 5.6 m/s^2 history [C]", "t3_worn_peak", v(t2, "worn", "peak_temp_c"),
+                "table3_table2"),
+        ctx.row("New: peak, dynamic model in the analytic limit [C]", "t3_new_peak", v(lim, "new", "peak_temp_c"),
+                "table3_as_computed"),
+        ctx.row("Worn: peak, dynamic model in the analytic limit [C]", "t3_worn_peak", v(lim, "worn", "peak_temp_c"),
+                "table3_as_computed"),
+        ctx.row("New: distance, dynamic model in the analytic limit [ft]", "t3_new_distance",
+                v(lim, "new", "braking_distance_ft"), "table3_kinematics"),
+    ]
+    half = stop_for(ctx.ac_paper, M, V0, 5.6, 0.0, T0, TINF, 50.0).stop
+    rows.append(ctx.row("New: peak with 50 W/m^2K, as computed [C]", "peak_alpha50", half.peak_temperature - ZERO_C,
+                        "table3_as_computed"))
+    return rows
+
+
+def notes(df: pd.DataFrame, ctx) -> str:
+    from brake_model.validate import _md_table
+    return "All models:\n\n" + _md_table(df)
