@@ -25,6 +25,7 @@ bench: $(STAMP)
 	$(PY) scripts/bench_vmbe.py
 	$(PY) scripts/bench_dynamic.py
 	$(PY) scripts/bench_jsbsim.py
+	$(PY) scripts/bench_sweep.py
 
 clean:
 	rm -rf $(VENV) build dist *.egg-info .pytest_cache

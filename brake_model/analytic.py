@@ -182,3 +182,26 @@ def decay_constant_for(ac: AircraftParameters, alpha: float, wear: float = 0.0) 
     ac.require("heat_stack")
     assert ac.heat_stack is not None
     return float(thermal.decay_constant(alpha, ac.heat_stack.area(wear), ac.heat_stack.heat_capacity(wear)))
+
+
+def brake_limited_mass(ac: AircraftParameters, v1_eas: float, **conditions) -> float:
+    """The brake-energy-limited takeoff mass [kg]: the mass whose V_MBE (EAS, Eq 18) equals ``v1_eas``
+    [m/s], with the same conditions as :func:`vmbe_for` (altitude, wind, slope, wear, brake temperature)."""
+    from scipy.optimize import brentq
+
+    def f(m: float) -> float:
+        return float(vmbe_for(ac, m, **conditions).result.eas) - v1_eas
+    lo, hi = 0.2 * ac.airplane.mstow, 1.5 * ac.airplane.mstow
+    if f(lo) < 0:
+        raise ParameterError("v1_eas", v1_eas, "m/s", f"<= {float(vmbe_for(ac, lo, **conditions).result.eas):.4g}",
+                             "even a very light airplane has a lower V_MBE")
+    if f(hi) > 0:
+        return hi
+    return float(brentq(f, lo, hi, xtol=0.01))
+
+
+def weight_trade_per_knot(ac: AircraftParameters, v1_eas: float, **conditions) -> float:
+    """dM/dV1 of the brake-energy-limited mass [kg per kt]: how much lighter the airplane must be for each
+    knot of V1 above V_MBE (the B737-400 AFM says 300 kg per knot). Central difference over +/-1 kt."""
+    from .units import KT
+    return (brake_limited_mass(ac, v1_eas + KT, **conditions) - brake_limited_mass(ac, v1_eas - KT, **conditions)) / 2.0

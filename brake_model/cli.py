@@ -289,6 +289,63 @@ def cmd_validate(args: argparse.Namespace) -> None:
         raise SystemExit(1)
 
 
+def cmd_sweep(args: argparse.Namespace) -> None:
+    from .sweep import load_config, run_sweep
+
+    cfg = load_config(Path(args.config))
+    if args.workers is not None and args.workers < 1:
+        raise ParameterError("--workers", args.workers, "-", ">= 1")
+    if args.limit is not None and args.limit < 0:
+        raise ParameterError("--limit", args.limit, "-", ">= 0")
+    out = Path(args.out) if args.out else Path("out") / "sweeps" / cfg.name
+    run = run_sweep(cfg, out, workers=args.workers or 2, scheduler=args.scheduler, limit=args.limit,
+                    progress=sys.stderr.isatty())
+    summary = {"out": str(run.out), "cases": run.total, "already_done": run.already, "ran": run.ran,
+               "failed": run.failed, "wall_time_s": run.wall_s,
+               "cases_per_s": run.ran / run.wall_s if run.wall_s > 0 else None}
+    rows: list[Row] = [("cases", "cases in the config", "-", "d"), ("already_done", "already in the dataset", "-", "d"),
+                       ("ran", "run now", "-", "d"), ("failed", "failed (error recorded)", "-", "d"),
+                       ("wall_time_s", "wall time", "s", ".1f"), ("cases_per_s", "rate", "cases/s", ".2f"),
+                       ("out", "results (parquet dataset)", "", "s")]
+    _emit(summary, rows, args.json, f"Sweep {cfg.name} ({cfg.model}, {cfg.aircraft})")
+
+
+def cmd_turnaround(args: argparse.Namespace) -> None:
+    from .params import load_aircraft
+    from .turnaround import Turnaround, run_turnaround
+
+    ac = load_aircraft(args.aircraft)
+    for flag, v in (("--landing-mass-kg", args.landing_mass_kg), ("--takeoff-mass-kg", args.takeoff_mass_kg),
+                    ("--landing-speed-kt", args.landing_speed_kt), ("--v1-kt", args.v1_kt)):
+        if not v > 0:
+            raise ParameterError(flag, v, "kg" if "mass" in flag else "kt", "> 0")
+    if args.turnaround_min < 0:
+        raise ParameterError("--turnaround-min", args.turnaround_min, "min", ">= 0")
+    for flag, v in (("--taxi-stops-in", args.taxi_stops_in), ("--taxi-stops-out", args.taxi_stops_out)):
+        if v < 0:
+            raise ParameterError(flag, v, "-", ">= 0")
+    x = Turnaround(landing_mass=args.landing_mass_kg, landing_speed=args.landing_speed_kt * KT,
+                   takeoff_mass=args.takeoff_mass_kg, v1=args.v1_kt * KT, taxi_stops_in=args.taxi_stops_in,
+                   taxi_stops_out=args.taxi_stops_out, turnaround=args.turnaround_min * 60.0, cooling=args.cooling,
+                   ambient=_temp_k("--oat-c", args.oat_c), initial_temp=_temp_k("--brake-temp-c", args.brake_temp_c),
+                   takeoff_limit=_temp_k("--takeoff-limit-c", args.takeoff_limit_c), wear=_wear(args))
+    res = run_turnaround(ac, x)
+    summary = dict(res.summary)
+    _write_history(args, res.history, summary)
+    rows: list[Row] = [
+        ("peak_temp_after_landing_c", "peak after the landing", "C", ".1f"),
+        ("temp_at_takeoff_c", "heat stack at the takeoff", "C", ".1f"),
+        ("below_limit_at_takeoff", f"below {args.takeoff_limit_c:g} C at the takeoff", "", "s"),
+        ("ground_cooling_needed_min", f"ground cooling needed to reach {args.takeoff_limit_c:g} C", "min", ".1f"),
+        ("available_energy_at_takeoff_j", "available brake energy at the takeoff (Eq 24)", "J", ".4e"),
+        ("vmbe_gs_kt_at_takeoff", "V_MBE at the takeoff (ground speed)", "kt", ".1f"),
+        ("v1_within_vmbe", "V1 within V_MBE", "", "s"),
+        ("peak_temp_after_rto_c", "peak after an RTO at V1", "C", ".1f"),
+        ("fuse_plug_exceeded", "per-brake MBE (fuse plug) exceeded", "", "s"),
+    ]
+    _emit(summary, rows, args.json, f"Brake thermal history: landing, taxi, turnaround, taxi, RTO; {ac.display_name}")
+
+
 def cmd_report(args: argparse.Namespace) -> None:
     from .report import write_report
 
@@ -461,8 +518,35 @@ def build_parser() -> argparse.ArgumentParser:
     va.add_argument("--no-progress", action="store_true")
     va.set_defaults(func=cmd_validate)
 
+    sw = sub.add_parser("sweep", help="run a parameter sweep on Dask (local worker processes or a cluster)")
+    sw.add_argument("config", help="CONFIG.toml (see scripts/sweeps/)")
+    g3 = sw.add_mutually_exclusive_group()
+    g3.add_argument("--workers", type=int, default=None, help="local worker processes (default 2)")
+    g3.add_argument("--scheduler", default=None, help="address of an existing Dask scheduler, tcp://HOST:PORT")
+    sw.add_argument("--out", default=None, help="results folder (parquet dataset); default out/sweeps/NAME")
+    sw.add_argument("--limit", type=int, default=None, help="run at most this many new cases")
+    sw.add_argument("--json", action="store_true")
+    sw.set_defaults(func=cmd_sweep)
+
+    ta = sub.add_parser("turnaround", help="brake temperatures through landing, taxi, turnaround and an RTO")
+    common(ta)
+    ta.add_argument("--landing-mass-kg", type=_num("--landing-mass-kg"), required=True)
+    ta.add_argument("--landing-speed-kt", type=_num("--landing-speed-kt"), default=135.0)
+    ta.add_argument("--takeoff-mass-kg", type=_num("--takeoff-mass-kg"), required=True)
+    ta.add_argument("--v1-kt", type=_num("--v1-kt"), required=True, help="ground speed at brakes on in an RTO")
+    ta.add_argument("--taxi-stops-in", type=int, default=3)
+    ta.add_argument("--taxi-stops-out", type=int, default=3)
+    ta.add_argument("--turnaround-min", type=_num("--turnaround-min"), default=45.0)
+    ta.add_argument("--cooling", choices=("ground", "airborne"), default="ground")
+    ta.add_argument("--oat-c", type=_num("--oat-c"), default=15.0)
+    ta.add_argument("--brake-temp-c", type=_num("--brake-temp-c"), default=65.0, help="before the landing")
+    ta.add_argument("--takeoff-limit-c", type=_num("--takeoff-limit-c"), default=150.0)
+    ta.add_argument("--wear", type=_num("--wear"), default=0.0)
+    ta.add_argument("--history", default=None)
+    ta.set_defaults(func=cmd_turnaround)
+
     rp = sub.add_parser("report", help="summary tables and plots of a history or results file")
-    rp.add_argument("results", help="RESULTS.parquet or RESULTS.csv written by this tool")
+    rp.add_argument("results", help="RESULTS.parquet, RESULTS.csv, or a sweep's parquet folder")
     rp.add_argument("--out", required=True, help="output folder")
     rp.set_defaults(func=cmd_report)
 

@@ -23,13 +23,17 @@ def unit_of(column: str) -> str:
 
 
 def read_results(path: Path) -> pd.DataFrame:
+    if path.is_dir() and any(path.glob("part-*.parquet")):
+        from .sweep import read_dataset
+        return read_dataset(path)
     if not path.is_file():
-        raise ParameterError("RESULTS", str(path), "-", "an existing .csv or .parquet file", "no such file")
+        raise ParameterError("RESULTS", str(path), "-", "an existing .csv or .parquet file or sweep folder",
+                             "no such file")
     if path.suffix.lower() == ".csv":
         return pd.read_csv(path, comment="#")
     if path.suffix.lower() == ".parquet":
         return pd.read_parquet(path)
-    raise ParameterError("RESULTS", str(path), "-", "a file ending in .csv or .parquet")
+    raise ParameterError("RESULTS", str(path), "-", "a file ending in .csv or .parquet, or a sweep folder")
 
 
 def describe(df: pd.DataFrame) -> pd.DataFrame:

@@ -1,0 +1,146 @@
+"""Multi-event brake thermal history: a landing, taxi-in with stops, a turnaround with cooling (on the
+ground, or gear down in the air), taxi-out with stops, then an RTO. It gives the heat-stack
+temperature through all of it, the available brake energy at takeoff (Eq 24), the V_MBE it allows, a
+cooling schedule (time until the brakes are below a takeoff limit such as 150 C) and whether the
+RTO exceeds the per-brake MBE (taken as the fuse-plug energy).
+
+The heat stack is the lumped model (C4): each braking event adds its brake energy and runs the
+constant-deceleration solution (C11) with its cooling; between events it cools by (C12). SI units.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+
+from . import thermal
+from ._checks import check
+from .analytic import energy_budget, vmbe_for
+from .errors import ParameterError
+from .params import AircraftParameters
+from .units import KT, ZERO_C
+
+
+@dataclass(frozen=True)
+class Turnaround:
+    """Inputs (SI): masses [kg], speeds [m/s] (ground speed at brakes on), decelerations [m/s^2],
+    times [s], temperatures [K], cooling coefficients [W/(m^2 K)].
+
+    landing_brake_share : fraction of the landing stop's kinetic energy that goes into the brakes
+        (the rest: reversers, drag, rolling; the paper's analytic model puts all of it in)
+    """
+
+    landing_mass: float
+    landing_speed: float
+    takeoff_mass: float
+    v1: float                           #: V1 ground speed at brakes on for the RTO [m/s]
+    landing_decel: float = 2.5
+    landing_brake_share: float = 0.8
+    taxi_stops_in: int = 3
+    taxi_stops_out: int = 3
+    taxi_speed: float = 20 * KT
+    taxi_decel: float = 1.5
+    taxi_gap: float = 60.0              #: time between taxi stops [s]
+    turnaround: float = 45 * 60.0
+    cooling: str = "ground"             #: "ground" or "airborne" (gear down)
+    h_ground: float = 25.0
+    h_airborne: float = 100.0
+    h_braking: float = 100.0
+    ambient: float = 288.15
+    initial_temp: float = 288.15 + 50.0
+    takeoff_limit: float = 150.0 + ZERO_C
+    rto_decel: float = 5.6
+    wear: float = 0.0
+
+
+@dataclass
+class TurnaroundResult:
+    history: pd.DataFrame
+    summary: dict = field(default_factory=dict)
+
+
+def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
+    ac.require("heat_stack")
+    assert ac.heat_stack is not None
+    for name, v, lo in (("landing_mass", x.landing_mass, 0.0), ("takeoff_mass", x.takeoff_mass, 0.0),
+                        ("landing_speed", x.landing_speed, 0.0), ("v1", x.v1, 0.0), ("turnaround", x.turnaround, -1e-9)):
+        check(name, v, "kg" if "mass" in name else ("s" if name == "turnaround" else "m/s"), lo=lo, lo_open=True)
+    check("landing_brake_share", x.landing_brake_share, "-", lo=0.0, hi=1.0)
+    if x.cooling not in ("ground", "airborne"):
+        raise ParameterError("cooling", x.cooling, "-", "ground or airborne")
+    hs, k = ac.heat_stack, ac.airplane.k
+    cap, area = hs.heat_capacity(x.wear), hs.area(x.wear)
+    n = ac.airplane.braked_wheels
+    T = x.initial_temp
+    t = 0.0
+    rows: list[dict] = []
+    stored = cap * (T - (ac.airplane.mbe_reference_brake_temp or T))
+
+    def record(event: str) -> None:
+        rows.append({"time_s": t, "event": event, "brake_temp_c": T - ZERO_C})
+
+    def brake(event: str, mass: float, v0: float, decel: float, share: float = 1.0) -> float:
+        nonlocal T, t
+        s = thermal.constant_decel_stop(mass, v0, decel, cap / share, area, x.h_braking, T, x.ambient, k)
+        # the brakes get ``share`` of the energy: equivalent to a heat capacity cap / share in (C11)
+        for tt in np.linspace(0.0, s.stop_time, 25)[1:]:
+            T_now = float(s.temperature(tt))
+            rows.append({"time_s": t + tt, "event": event, "brake_temp_c": T_now - ZERO_C})
+        T = float(s.temperature(s.stop_time))
+        t += s.stop_time
+        return s.brake_energy * share
+
+    def cool(event: str, duration: float, h: float) -> None:
+        nonlocal T, t
+        d = float(thermal.decay_constant(h, area, cap))
+        for tt in np.linspace(0.0, duration, 30)[1:]:
+            rows.append({"time_s": t + tt, "event": event,
+                         "brake_temp_c": float(thermal.cooling_temperature(tt, T, x.ambient, d)) - ZERO_C})
+        T = float(thermal.cooling_temperature(duration, T, x.ambient, d))
+        t += duration
+
+    record("start")
+    e_land = brake("landing", x.landing_mass, x.landing_speed, x.landing_decel, x.landing_brake_share)
+    peak_landing = T
+    for i in range(x.taxi_stops_in):
+        cool("taxi-in", x.taxi_gap, x.h_ground)
+        brake(f"taxi-in stop {i + 1}", x.landing_mass, x.taxi_speed, x.taxi_decel)
+    cool("turnaround" + (" (gear-down airborne cooling)" if x.cooling == "airborne" else ""), x.turnaround,
+         x.h_airborne if x.cooling == "airborne" else x.h_ground)
+    t_turn_end = t
+    for i in range(x.taxi_stops_out):
+        brake(f"taxi-out stop {i + 1}", x.takeoff_mass, x.taxi_speed, x.taxi_decel)
+        cool("taxi-out", x.taxi_gap, x.h_ground)
+    T_takeoff = T
+    # available energy at the takeoff, Eq (24), and the V_MBE it allows
+    d_ground = float(thermal.decay_constant(x.h_ground, area, cap))
+    too_hot = T_takeoff >= ac.max_heat_stack_temp
+    budget = None if too_hot else energy_budget(ac, x.wear, T_takeoff)
+    vmbe = None if too_hot or budget.abe <= 0 else float(vmbe_for(ac, x.takeoff_mass, brake_temp=T_takeoff,
+                                                                  wear=x.wear).result.ground_speed)
+    # cooling schedule: ground time needed after the landing + taxi-in for the brakes to be below the limit
+    T_after_in = None
+    for r in rows:
+        if r["event"].startswith("turnaround"):
+            break
+        T_after_in = r["brake_temp_c"] + ZERO_C
+    wait = 0.0 if T_after_in is None or T_after_in <= x.takeoff_limit else float(
+        thermal.cooling_time(T_after_in, x.takeoff_limit, x.ambient, d_ground))
+    e_rto = brake("RTO", x.takeoff_mass, x.v1, x.rto_decel)
+    per_brake_limit = (ac.airplane.design_mbe or float("nan")) / n
+    per_brake = cap * (T - (ac.airplane.mbe_reference_brake_temp or x.ambient)) / n
+    hist = pd.DataFrame(rows)
+    return TurnaroundResult(hist, {
+        "landing_brake_energy_j": e_land, "peak_temp_after_landing_c": peak_landing - ZERO_C,
+        "temp_at_takeoff_c": T_takeoff - ZERO_C, "available_energy_at_takeoff_j": None if budget is None else budget.abe,
+        "vmbe_gs_kt_at_takeoff": None if vmbe is None else vmbe / KT,
+        "v1_gs_kt": x.v1 / KT, "v1_within_vmbe": None if vmbe is None else x.v1 <= vmbe,
+        "takeoff_limit_c": x.takeoff_limit - ZERO_C, "below_limit_at_takeoff": T_takeoff <= x.takeoff_limit,
+        "ground_cooling_needed_min": wait / 60.0, "turnaround_min": x.turnaround / 60.0,
+        "rto_brake_energy_j": e_rto, "peak_temp_after_rto_c": T - ZERO_C,
+        "stored_energy_per_brake_after_rto_j": per_brake, "fuse_plug_energy_per_brake_j": per_brake_limit,
+        "fuse_plug_exceeded": bool(per_brake > per_brake_limit) if math.isfinite(per_brake_limit) else None,
+        "turnaround_end_s": t_turn_end,
+    })

@@ -1,0 +1,118 @@
+"""Sweeps on Dask (issue 6): a real local cluster, a worker killed mid-sweep, resume, bad configs."""
+import os
+import signal
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("dask.distributed")
+
+from brake_model.errors import DataFileError  # noqa: E402
+from brake_model.sweep import load_config, read_dataset, run_sweep  # noqa: E402
+
+
+def write(tmp_path: Path, text: str) -> Path:
+    p = tmp_path / "cfg.toml"
+    p.write_text(text)
+    return p
+
+
+ANALYTIC = """
+[sweep]
+model = "analytic"
+seed = 3
+[grid]
+mass_kg = {start = 40000, stop = 68000, num = 6}
+pressure_altitude_ft = [0, 5000]
+[random]
+count = 2
+ranges = {oat_c = [0, 35]}
+"""
+
+DYNAMIC = """
+[sweep]
+model = "dynamic"
+outputs = ["stop_distance_m", "peak_temp_c", "energy_balance_rel_error"]
+[grid]
+mass_kg = [55000, 68000]
+speed_kt = {start = 110, stop = 160, num = 8}
+"""
+
+
+def test_config_expands_and_is_reproducible(tmp_path):
+    a = load_config(write(tmp_path, ANALYTIC))
+    b = load_config(write(tmp_path, ANALYTIC))
+    assert len(a.cases) == 6 * 2 * 2
+    assert a.digest == b.digest and a.cases.equals(b.cases)      # same seed, same cases
+    assert a.cases["oat_c"].between(0, 35).all()
+
+
+@pytest.mark.parametrize("edit,needle", [
+    (lambda s: s.replace("seed = 3", "seed = 3\ncolour = 1"), "unknown key sweep.colour"),
+    (lambda s: s + "\n[extra]\nx = 1\n", "unknown key extra"),
+    (lambda s: s.replace("start = 40000, stop = 68000", "start = 68000, stop = 40000"), "range reversed"),
+    (lambda s: s.replace("[0, 35]", "[35, 0]"), "range reversed"),
+    (lambda s: s.replace('model = "analytic"', 'model = "magic"'), "sweep.model"),
+    (lambda s: s.replace("count = 2", "count = -4"), "random.count"),
+    (lambda s: s.replace("pressure_altitude_ft = [0, 5000]", "altitude = [0, 5000]"), "unknown input 'altitude'"),
+    (lambda s: s.replace("[0, 5000]", "[0, 50000]"), "pressure_altitude_ft = 50000"),
+])
+def test_bad_config_rejected_before_any_case(tmp_path, edit, needle):
+    with pytest.raises(DataFileError) as e:
+        load_config(write(tmp_path, edit(ANALYTIC)))
+    assert needle in str(e.value)
+
+
+def test_resume_runs_only_missing_cases(tmp_path):
+    cfg = load_config(write(tmp_path, ANALYTIC))
+    out = tmp_path / "res"
+    first = run_sweep(cfg, out, workers=1, limit=7, progress=False)
+    assert first.ran == 7
+    second = run_sweep(cfg, out, workers=1, progress=False)
+    assert second.already == 7 and second.ran == len(cfg.cases) - 7
+    df = read_dataset(out)
+    assert sorted(df["case_id"]) == list(range(len(cfg.cases)))     # every case exactly once
+    assert (df["status"] == "ok").all()
+    third = run_sweep(cfg, out, workers=1, progress=False)
+    assert third.ran == 0
+
+
+def test_killed_worker_loses_and_duplicates_nothing(tmp_path):
+    cfg = load_config(write(tmp_path, DYNAMIC))
+    out = tmp_path / "res"
+    killed = []
+
+    def kill_one(n_done: int, client) -> None:
+        if killed or n_done < 2:
+            return
+        pids = list(client.run(os.getpid).values())       # the worker processes, as the scheduler knows them
+        os.kill(pids[0], signal.SIGKILL)
+        killed.append(pids[0])
+
+    run = run_sweep(cfg, out, workers=2, progress=False, flush_every=1, on_result=kill_one)
+    assert killed, "no worker was killed"
+    df = read_dataset(out)
+    assert sorted(df["case_id"]) == list(range(len(cfg.cases)))
+    assert (df["status"] == "ok").all() and run.failed == 0
+    assert (df["energy_balance_rel_error"] < 1e-3).all()
+
+
+def test_failed_case_is_recorded_and_the_sweep_goes_on(tmp_path):
+    # 150 t is a valid config value but more than 1.5 x the B737-400 MSTOW: that case fails at run time
+    cfg = load_config(write(tmp_path, """
+[sweep]
+model = "analytic"
+[grid]
+mass_kg = [60000, 150000]
+"""))
+    run_sweep(cfg, tmp_path / "r", workers=1, progress=False)
+    df = read_dataset(tmp_path / "r").sort_values("case_id")
+    assert list(df["status"]) == ["ok", "error"]
+    assert "mass" in df["error"].iloc[1]
+
+
+def test_other_config_refused(tmp_path):
+    out = tmp_path / "res"
+    run_sweep(load_config(write(tmp_path, ANALYTIC)), out, workers=1, limit=1, progress=False)
+    with pytest.raises(Exception, match="another sweep config"):
+        run_sweep(load_config(write(tmp_path, ANALYTIC.replace("seed = 3", "seed = 4"))), out, workers=1, progress=False)

@@ -1,0 +1,47 @@
+"""Derived products (issue 6): brake-limited weight and its trade, the multi-event thermal history."""
+import pytest
+
+from brake_model.analytic import brake_limited_mass, vmbe_for, weight_trade_per_knot
+from brake_model.cli import main
+from brake_model.turnaround import Turnaround, run_turnaround
+from brake_model.units import KT, ZERO_C
+
+
+def test_brake_limited_mass_inverts_vmbe(b737):
+    v = float(vmbe_for(b737, 61_000.0).result.eas)
+    assert brake_limited_mass(b737, v) == pytest.approx(61_000.0, abs=1.0)
+    # V ~ M^-1/2 (Eq 17): dM/dV = -2 M / V
+    assert weight_trade_per_knot(b737, v) == pytest.approx(-2 * 61_000.0 / (v / KT), rel=1e-3)
+
+
+def test_turnaround_energy_and_cooling(b737):
+    x = Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0, v1=140 * KT,
+                   taxi_stops_in=0, taxi_stops_out=0, h_braking=0.0, turnaround=0.0, initial_temp=300.0)
+    s = run_turnaround(b737, x).summary
+    cap = b737.heat_stack.heat_capacity()
+    # an adiabatic landing: the brakes take the share of 1/2 M k v^2
+    assert s["peak_temp_after_landing_c"] + ZERO_C - 300.0 == pytest.approx(
+        0.8 * 0.5 * 55_000 * b737.airplane.k * (135 * KT) ** 2 / cap, rel=1e-9)
+    long = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
+                                           v1=140 * KT, turnaround=4 * 3600.0)).summary
+    short = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
+                                            v1=140 * KT, turnaround=10 * 60.0)).summary
+    assert long["temp_at_takeoff_c"] < short["temp_at_takeoff_c"]
+    assert long["available_energy_at_takeoff_j"] > short["available_energy_at_takeoff_j"]
+    assert long["vmbe_gs_kt_at_takeoff"] > short["vmbe_gs_kt_at_takeoff"]
+    air = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
+                                          v1=140 * KT, turnaround=10 * 60.0, cooling="airborne")).summary
+    assert air["temp_at_takeoff_c"] < short["temp_at_takeoff_c"]      # gear-down cooling is faster
+    assert short["below_limit_at_takeoff"] is False and short["ground_cooling_needed_min"] > 10
+    assert short["v1_within_vmbe"] is True and short["fuse_plug_exceeded"] is False
+
+
+def test_turnaround_cli(capsys):
+    assert main(["turnaround", "--aircraft", "B737-400", "--landing-mass-kg", "58000", "--takeoff-mass-kg", "66000",
+                 "--v1-kt", "150", "--turnaround-min", "20"]) == 0
+    out = capsys.readouterr().out
+    assert "V_MBE at the takeoff" in out
+    with pytest.raises(SystemExit):
+        raise SystemExit(main(["turnaround", "--aircraft", "B737-400", "--landing-mass-kg", "-1",
+                               "--takeoff-mass-kg", "66000", "--v1-kt", "150"]))
+    assert "--landing-mass-kg = -1" in capsys.readouterr().err
