@@ -40,6 +40,7 @@ from .units import FT, G0_FPS2, KT, LB, LBF, PSI, SLUG, ZERO_C
 IN = 0.0254
 HZ = 120.0
 NOSE, LEFT, RIGHT = 0, 1, 2
+HOLD_TIME = 3.0          #: parking-brake hold checked after the stop [s]
 HEADING_GAIN = 20.0      #: rudder/steering command per radian of heading error [-/rad]
 YAW_RATE_GAIN = 10.0     #: rudder/steering command per rad/s of yaw rate [-/(rad/s)]
 LATERAL_GAIN = 0.02      #: heading correction per metre off the centreline [rad/m]
@@ -368,6 +369,10 @@ class JsbsimRto:
                     e[key] += (fx.get_double_value() * u + fy.get_double_value() * vv
                                + fz.get_double_value() * w) * LBF * FT * dt
         wall = time.perf_counter() - wall0
+        # held by the brakes afterwards: below the stop speed the co-simulated tire force vanishes with
+        # the slip (regularised at standstill), so the parking brake (JSBSim's own brakes, static
+        # friction) holds the airplane against the idle thrust; check it for HOLD_TIME
+        hold_max = self._hold(fdm, n_vg, n_roll, mu_roll)
         hist = pd.DataFrame(rows, columns=columns)
         hist["pressure_cmd_psi"] /= PSI
         for w_id in wheel_ids:
@@ -376,7 +381,20 @@ class JsbsimRto:
         summary = self._summary(gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps,
                                 n_h, n_mass, n_vg, n_sigma, t_fail)
         summary["max_lateral_deviation_m"] = max_lat
+        summary["hold_max_ground_speed_kt"] = hold_max
         return RtoResult(summary, hist)
+
+    @staticmethod
+    def _hold(fdm: Any, n_vg: Any, n_roll: list, mu_roll: list) -> float:
+        for i in (LEFT, RIGHT):
+            n_roll[i].set_double_value(mu_roll[i])
+        fdm["fcs/left-brake-cmd-norm"] = 1.0
+        fdm["fcs/right-brake-cmd-norm"] = 1.0
+        vmax = 0.0
+        for _ in range(int(HOLD_TIME * HZ)):
+            fdm.run()
+            vmax = max(vmax, n_vg.get_double_value() * FT)
+        return vmax / KT
 
     def _summary(self, gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps, n_h, n_mass,
                  n_vg, n_sigma, t_fail) -> dict[str, Any]:

@@ -32,6 +32,17 @@ def test_default_rto_stops(rto):
     assert s["peak_brake_temp_c"] > 300
 
 
+def test_held_by_the_brakes_after_the_stop(rto):
+    # the RTO ends below 0.5 kt; the brakes then hold the airplane against the idle thrust for 3 s
+    assert rto.summary["hold_max_ground_speed_kt"] < 0.5
+
+
+def test_wet_runway_stops_longer(b737, rto):
+    wet = run_rto(b737, RtoConditions(mass=68_000.0, v1=150 * KT, vef=145 * KT, surface="wet")).summary
+    assert wet["braking_distance_m"] > 1.15 * rto.summary["braking_distance_m"]
+    assert wet["energy_balance_rel_error"] < 0.01
+
+
 def test_energy_balance_within_one_percent(rto):
     # brake heat + tire slip + bearings + drag + rolling - thrust work = energy change of the airplane
     assert rto.summary["energy_balance_rel_error"] < 0.01
