@@ -74,7 +74,7 @@ class DynamicConfig:
     peak_mu: float | None = None          #: override the surface's peak friction [-]
     speed_decay: float | None = None      #: override the surface's C4 [s/m]
     wheel_inertia: float | None = None    #: override the wheel inertia [kg m^2]
-    pedal_time: float = 0.4               #: time the pilot takes to apply full pedal [s]
+    pedal_time: float = 0.5               #: time the pilot takes to apply full pedal [s]
     wheels: str = "grouped"               #: "grouped": identical wheels as one group; "individual"
     t_max: float = 120.0
     stop_speed: float = 0.5 * KT

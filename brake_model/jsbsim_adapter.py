@@ -100,7 +100,7 @@ class RtoConditions:
     delay_throttle: float = 0.0
     delay_brakes: float = 0.0
     delay_spoilers: float = 1.0
-    pedal_time: float = 0.4
+    pedal_time: float = 0.5
     alpha: float = 100.0
     brake_ambient: float | None = None     #: enclosure temperature of the brake cooling [K] (None: OAT)
     time_limit: float = 120.0
@@ -317,6 +317,7 @@ class JsbsimRto:
                 raise SolverError(f"the airplane did not reach V1 = {c.v1 / KT:.1f} KCAS within {c.time_limit:g} s "
                                   f"(CAS {vc / KT:.1f} kt)", t)
             if t_brakes is not None and vg < c.stop_speed:
+                v_final = vg
                 break
             if t_brakes is not None and t - t_brakes > c.time_limit:
                 raise SolverError(f"the airplane did not stop within {c.time_limit:g} s of brakes on", t)
@@ -382,6 +383,7 @@ class JsbsimRto:
                                 n_h, n_mass, n_vg, n_sigma, t_fail)
         summary["max_lateral_deviation_m"] = max_lat
         summary["hold_max_ground_speed_kt"] = hold_max
+        summary["final_ground_speed_kt"] = v_final / KT
         return RtoResult(summary, hist)
 
     @staticmethod

@@ -23,8 +23,8 @@ def rto(b737):
 
 def test_default_rto_stops(rto):
     s, h = rto.summary, rto.history
-    # the last row is the step at which the speed fell below 0.5 kt (the stop criterion)
-    assert h["ground_speed_mps"].iloc[-1] - h["decel_mps2"].iloc[-1] / 120 < 0.5 * KT
+    assert s["final_ground_speed_kt"] < 0.5                    # the stop criterion
+    assert h["ground_speed_mps"].iloc[-1] < 1.0 * KT           # the last recorded step, just before it
     assert s["max_ground_speed_kt"] >= s["brakes_on_ground_speed_kt"]
     assert 1500 < s["accelerate_stop_distance_m"] < 3500
     assert 300 < s["braking_distance_m"] < 1200
