@@ -76,7 +76,6 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     T = x.initial_temp
     t = 0.0
     rows: list[dict] = []
-    stored = cap * (T - (ac.airplane.mbe_reference_brake_temp or T))
 
     def record(event: str) -> None:
         rows.append({"time_s": t, "event": event, "brake_temp_c": T - ZERO_C})
@@ -107,6 +106,7 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     for i in range(x.taxi_stops_in):
         cool("taxi-in", x.taxi_gap, x.h_ground)
         brake(f"taxi-in stop {i + 1}", x.landing_mass, x.taxi_speed, x.taxi_decel)
+    T_after_in = T          # at the gate: where the cooling schedule starts
     cool("turnaround" + (" (gear-down airborne cooling)" if x.cooling == "airborne" else ""), x.turnaround,
          x.h_airborne if x.cooling == "airborne" else x.h_ground)
     t_turn_end = t
@@ -121,12 +121,7 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     vmbe = None if too_hot or budget.abe <= 0 else float(vmbe_for(ac, x.takeoff_mass, brake_temp=T_takeoff,
                                                                   wear=x.wear).result.ground_speed)
     # cooling schedule: ground time needed after the landing + taxi-in for the brakes to be below the limit
-    T_after_in = None
-    for r in rows:
-        if r["event"].startswith("turnaround"):
-            break
-        T_after_in = r["brake_temp_c"] + ZERO_C
-    wait = 0.0 if T_after_in is None or T_after_in <= x.takeoff_limit else float(
+    wait = 0.0 if T_after_in <= x.takeoff_limit else float(
         thermal.cooling_time(T_after_in, x.takeoff_limit, x.ambient, d_ground))
     e_rto = brake("RTO", x.takeoff_mass, x.v1, x.rto_decel)
     per_brake_limit = (ac.airplane.design_mbe or float("nan")) / n

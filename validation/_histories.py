@@ -92,3 +92,12 @@ def peaks(df: pd.DataFrame) -> pd.DataFrame:
     g = df.groupby(["model", "mass_t", "speed_kt"])
     out = g.agg(peak_temp_c=("brake_temp_c", "max"), stop_time_s=("time_s", "max")).reset_index()
     return out
+
+
+def notes(df: pd.DataFrame) -> str:
+    """Peak temperature and stop time of every history, for the report."""
+    lines = ["Peak temperature [C] and stop time [s] by model:"]
+    for r in peaks(df).itertuples():
+        lines.append(f"- {r.model}, {r.mass_t:.0f} t, {r.speed_kt:.0f} kt: {r.peak_temp_c:.1f} C, "
+                     f"{r.stop_time_s:.2f} s")
+    return "\n".join(lines)

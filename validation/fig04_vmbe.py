@@ -16,7 +16,9 @@ import pandas as pd
 from brake_model.analytic import vmbe_for
 from brake_model.energy import far25_735_ke_per_wheel_ft_lbf
 from brake_model.units import FT, KT, LB
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure 4: V_MBE against takeoff mass at three density altitudes (Eq 18)"
 ALTITUDES_FT = (0.0, 3600.0, 7500.0)
 
@@ -36,22 +38,13 @@ def data(ctx=None, masses_kg: np.ndarray | None = None) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = P.figure((7, 4.5))
     for alt, g in df.groupby("pressure_altitude_ft"):
         ax.plot(g["mass_kg"] / 1000, g["vmbe_keas"], lw=2, label=f"PA {alt:,.0f} ft (sigma {g['sigma'].iloc[0]:.2f})")
-    ax.set_xlabel("takeoff mass [t]")
-    ax.set_ylabel("V_MBE [KEAS]")
-    ax.set_title("Figure 4: B737-400 V_MBE (Eq 18), ISA, level runway, no wind", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return P.finish(fig, ax, path,
+                    "takeoff mass [t]", "V_MBE [KEAS]",
+                    "Figure 4: B737-400 V_MBE (Eq 18), ISA, level runway, no wind",
+                    legend_fontsize=10)
 
 
 def checks(df: pd.DataFrame, ctx) -> list[dict]:

@@ -18,7 +18,9 @@ from brake_model import atmosphere
 from brake_model.analytic import vmbe_for
 from brake_model.dynamic import DynamicConfig, run_stop
 from brake_model.units import FT, KT
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure 5: V_MBE of the model (Eq 18 and full dynamics) and the paper's statements on the AFM"
 
 
@@ -58,10 +60,7 @@ def data(ctx) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    fig, ax = P.figure((7.5, 5))
     colors = {0.0: "C0", 3600.0: "C1", 7500.0: "C2"}
     for (model, alt), g in df.groupby(["model", "pressure_altitude_ft"]):
         style = dict(lw=2) if model == "Eq (18)" else dict(ls="--", marker="o")
@@ -69,15 +68,11 @@ def draw(df: pd.DataFrame, path, ctx=None) -> Path:
     ax.text(0.02, 0.03, "Paper (AFM points only drawn, not digitised):\n"
             "largest model-AFM difference 4.60 kt at 7,500 ft, 68 t;\nAFM trend ~ W^-0.59, model ~ W^-0.50",
             transform=ax.transAxes, fontsize=8, va="bottom", bbox=dict(fc="w", ec="0.7"))
-    ax.set_xlabel("takeoff mass [t]")
-    ax.set_ylabel("V_MBE [KEAS]")
-    ax.set_title("Figure 5: B737-400 V_MBE, model and full dynamics", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="upper right")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return P.finish(fig, ax, path,
+                    "takeoff mass [t]", "V_MBE [KEAS]",
+                    "Figure 5: B737-400 V_MBE, model and full dynamics",
+                    legend_fontsize=7,
+                    legend_loc="upper right")
 
 
 def checks(df: pd.DataFrame, ctx) -> list[dict]:

@@ -16,7 +16,9 @@ import pandas as pd
 
 from brake_model.analytic import vmbe_for
 from brake_model.units import FT, KT
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure 6: tailwind and 2 % downslope at 3,600 ft, Eq (18) against the AFM rules"
 PA = 3600.0 * FT
 L_BRAKING = 2250.0 * FT
@@ -55,10 +57,7 @@ def data(ctx) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(8, 5.2))
+    fig, ax = P.figure((8, 5.2))
     t = df["mass_kg"] / 1000
     ax.plot(t, df["level_keas"], "k", lw=2, label="level, no wind (Eq 18)")
     ax.plot(t, df["tw10_far_keas"], "C0", label="10 kt tailwind, 150 % (Eq 18)")
@@ -68,15 +67,10 @@ def draw(df: pd.DataFrame, path, ctx=None) -> Path:
     ax.plot(t, df["afm_down2_keas"], "C1:", label="2 % downslope, AFM rule (-10 kt)")
     ax.plot(t, df["tw10_down2_asd_keas"], "C2--", label="tailwind + downslope over ASD (Eq 18)")
     ax.plot(t, df["afm_tw10_down2_keas"], "C2:", label="tailwind + downslope, AFM rules")
-    ax.set_xlabel("takeoff mass [t]")
-    ax.set_ylabel("V_MBE [KEAS]")
-    ax.set_title("Figure 6: B737-400 V_MBE at 3,600 ft, tailwind and downslope", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return P.finish(fig, ax, path,
+                    "takeoff mass [t]", "V_MBE [KEAS]",
+                    "Figure 6: B737-400 V_MBE at 3,600 ft, tailwind and downslope",
+                    legend_fontsize=7)
 
 
 def checks(df: pd.DataFrame, ctx) -> list[dict]:

@@ -24,8 +24,4 @@ def draw(df: pd.DataFrame, path, ctx=None) -> Path:
 
 
 def notes(df: pd.DataFrame, ctx) -> str:
-    p = H.peaks(df)
-    lines = ["Peak temperature [C] and stop time [s] by model:"]
-    for r in p.itertuples():
-        lines.append(f"- {r.model}, {r.mass_t:.0f} t, {r.speed_kt:.0f} kt: {r.peak_temp_c:.1f} C, {r.stop_time_s:.2f} s")
-    return "\n".join(lines)
+    return H.notes(df)

@@ -10,7 +10,9 @@ import pandas as pd
 
 from brake_model import thermal
 from brake_model.analytic import decay_constant_for
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure 9: brake cooling for several cooling efficiencies (C12)"
 T_FROM, T_AMB = 800.0, 100.0
 
@@ -27,23 +29,15 @@ def data(ctx) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = P.figure((7, 4.5))
     for h, g in df.groupby("h_w_m2k", sort=False):
         ax.plot(g.time_min, g.temp_c, label=f"{h:.0f} W/m^2K (D = {g.d_per_s.iloc[0]:.4f} 1/s)")
     ax.axhline(400, color="0.6", ls=":", lw=1)
     ax.axhline(200, color="0.6", ls=":", lw=1)
-    ax.set_xlabel("time [min]")
-    ax.set_ylabel("heat-stack temperature [C]")
-    ax.set_title("Figure 9: cooling from 800 C, enclosure 100 C", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return P.finish(fig, ax, path,
+                    "time [min]", "heat-stack temperature [C]",
+                    "Figure 9: cooling from 800 C, enclosure 100 C",
+                    legend_fontsize=8)
 
 
 def checks(df: pd.DataFrame, ctx) -> list[dict]:

@@ -11,7 +11,9 @@ import pandas as pd
 from brake_model import sensitivity
 from brake_model.analytic import energy_budget
 from brake_model.units import ZERO_C
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure 10: available brake energy against brake temperature and wear (Eq 24)"
 
 
@@ -28,23 +30,15 @@ def data(ctx) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = P.figure((7, 4.5))
     for wear, g in df.groupby("wear"):
         ax.plot(g.brake_temp_c, g.abe_j / 1e6, label=f"ABE, wear {wear:.0%}")
         ax.plot(g.brake_temp_c, g.abe_after_taxi_5mj_j / 1e6, ls=":", color=ax.lines[-1].get_color(),
                 label=f"ABE after 5 MJ taxi, wear {wear:.0%}")
-    ax.set_xlabel("initial heat-stack temperature [C]")
-    ax.set_ylabel("available brake energy [MJ]")
-    ax.set_title("Figure 10: ABE = MBE - RBE - TBE, B737-400", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return P.finish(fig, ax, path,
+                    "initial heat-stack temperature [C]", "available brake energy [MJ]",
+                    "Figure 10: ABE = MBE - RBE - TBE, B737-400",
+                    legend_fontsize=7)
 
 
 def checks(df: pd.DataFrame, ctx) -> list[dict]:

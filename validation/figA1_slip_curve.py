@@ -8,7 +8,9 @@ import numpy as np
 import pandas as pd
 
 from brake_model.tire import fit_burckhardt, paper_burckhardt
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure A1: Burckhardt slip curve, exact root of (A3) and the printed coefficients"
 
 
@@ -21,22 +23,14 @@ def data(ctx) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = P.figure((7, 4.5))
     ax.plot(df.slip, df.f_exact, lw=2, label="exact root of (A3)")
     ax.plot(df.slip, df.f_paper, "--", label="paper: C1 = 1.0466, C2 = 24.3296, C3 = 0.19619")
     ax.axvspan(0.10, 0.30, color="0.9", label="anti-skid band 0.10-0.30")
-    ax.set_xlabel("longitudinal slip s [-]")
-    ax.set_ylabel("f(s) [-]")
-    ax.set_title("Figure A1: normalised tire friction against slip", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return P.finish(fig, ax, path,
+                    "longitudinal slip s [-]", "f(s) [-]",
+                    "Figure A1: normalised tire friction against slip",
+                    legend_fontsize=8)
 
 
 def checks(df: pd.DataFrame, ctx) -> list[dict]:

@@ -8,7 +8,9 @@ import numpy as np
 import pandas as pd
 
 from brake_model.tire import fit_burckhardt
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure A2: friction coefficient against slip and speed (A4)"
 
 
@@ -26,19 +28,11 @@ def data(ctx) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = P.figure((7, 4.5))
     for v, g in df.groupby("speed_mps"):
         line, = ax.plot(g.slip, g.mu, label=f"{v:.0f} m/s ({v / 0.514444:.0f} kt)")
         ax.plot(g.slip, g.mu_linear_a5, ":", color=line.get_color(), lw=1)
-    ax.set_xlabel("longitudinal slip s [-]")
-    ax.set_ylabel("mu(s, v) [-]")
-    ax.set_title("Figure A2: dry asphalt, (A4) solid, (A5) dotted", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return P.finish(fig, ax, path,
+                    "longitudinal slip s [-]", "mu(s, v) [-]",
+                    "Figure A2: dry asphalt, (A4) solid, (A5) dotted",
+                    legend_fontsize=8)

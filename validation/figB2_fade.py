@@ -10,7 +10,9 @@ import pandas as pd
 
 from brake_model import energy, friction
 from brake_model.units import BAR, LBF, ZERO_C
+from brake_model.validate import load_script
 
+P = load_script("_plot")
 TITLE = "Figure B2: brake friction fade with temperature (B4) and the Appendix B examples"
 
 
@@ -22,21 +24,13 @@ def data(ctx) -> pd.DataFrame:
 
 
 def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = P.figure((7, 4.5))
     ax.plot(df.temp_c, df.mu_brake, lw=2)
     ax.plot([1140], [0.3476], "o", color="C3", label="paper: 0.3476 at 1,140 C (22.76 % fade)")
-    ax.set_xlabel("rotor-stator temperature [C]")
-    ax.set_ylabel("mu_BP [-]")
-    ax.set_title("Figure B2: fade law (B4), mu0 0.45, T* 500 C, xi 2.5e-7", fontsize=10)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return Path(path)
+    return P.finish(fig, ax, path,
+                    "rotor-stator temperature [C]", "mu_BP [-]",
+                    "Figure B2: fade law (B4), mu0 0.45, T* 500 C, xi 2.5e-7",
+                    legend_fontsize=8)
 
 
 def checks(df: pd.DataFrame, ctx) -> list[dict]:
