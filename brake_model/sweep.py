@@ -70,8 +70,8 @@ OUTPUTS: dict[str, tuple[str, ...]] = {
     "jsbsim": ("accelerate_stop_distance_m", "braking_distance_m", "stop_time_s", "max_ground_speed_kt",
                "brakes_on_speed_kias", "peak_brake_temp_c", "max_brake_energy_j", "fuse_plug_margin_j",
                "energy_balance_rel_error"),
-    "jsbsim-vmbe": ("vmbe_kcas", "vmbe_keas_eq18", "max_brake_energy_j", "available_energy_per_brake_j",
-                    "iterations", "limited_by"),
+    "jsbsim-vmbe": ("vmbe_kcas", "vmbe_kcas_eq18", "vmbe_keas_eq18", "max_brake_energy_j",
+                    "available_energy_per_brake_j", "iterations", "limited_by"),
 }
 _TOP = {"sweep", "grid", "random", "fixed"}
 _SWEEP = {"model", "aircraft", "seed", "outputs", "name"}
@@ -267,7 +267,8 @@ def _run_jsbsim(aircraft: str, x: dict[str, Any]) -> dict[str, Any]:
 
 def _run_jsbsim_vmbe(aircraft: str, x: dict[str, Any]) -> dict[str, Any]:
     """V_MBE from full dynamics: the V1 (KCAS) at which the RTO (engine failure 4 kt before V1) puts
-    exactly the available energy per brake (Eq 24) into the most loaded brake. Brake energy grows
+    exactly the available energy per brake (Eq 24) into the most loaded brake. ``vmbe_keas_eq18`` is
+    Eq (18) level and without wind; ``vmbe_kcas_eq18`` is Eq (18) with this case's wind and slope. Brake energy grows
     about as V1^2, so V1 <- V1 sqrt(E_avail / E) converges in a few RTOs (to 0.2 %)."""
     from .analytic import vmbe_for
     from .jsbsim_adapter import run_rto
@@ -309,7 +310,14 @@ def _run_jsbsim_vmbe(aircraft: str, x: dict[str, Any]) -> dict[str, Any]:
         v1 = nxt
     if not converged and not (v1 >= V1_SEARCH_CAP and e < target):
         raise BrakeModelError(f"the V_MBE search did not converge in {it} RTOs (E/E_avail = {e / target:.4f})")
+    # Eq (18) for the same case: wind with the FAR factors, slope over the RTO's own braking length
+    eq_case = vmbe_for(ac, x["mass_kg"], pressure_altitude=x["pressure_altitude_ft"] * FT,
+                       oat=None if oat is None else oat + ZERO_C, wear=x["wear"],
+                       brake_temp=None if bt is None else bt + ZERO_C, taxi_energy=x["taxi_energy_mj"] * MJ,
+                       headwind=x["wind_kt"] * KT, slope=x["slope_pct"] / 100,
+                       braking_length=s["braking_distance_m"] if x["slope_pct"] else 0.0)
     return {"vmbe_kcas": v1 / KT if converged else None, "vmbe_keas_eq18": float(eq.result.eas) / KT,
+            "vmbe_kcas_eq18": eq_case.cas / KT if eq_case.cas is not None else None,
             "max_brake_energy_j": e, "available_energy_per_brake_j": target, "iterations": it,
             "limited_by": "brake energy" if converged else f"none below {V1_SEARCH_CAP / KT:.0f} KCAS"}
 

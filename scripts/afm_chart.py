@@ -1,8 +1,9 @@
-"""AFM-style V_MBE chart from a sweep: V_MBE against takeoff mass for each pressure altitude, from
-the ``jsbsim-vmbe`` sweep (full dynamics) beside Eq (18), plus the brake-energy-limited weight trade.
+"""AFM-style V_MBE chart from full dynamics: V_MBE against takeoff mass for each pressure altitude and
+OAT (a ``jsbsim-vmbe`` sweep) beside Eq (18), and the wind and slope corrections at 68 t (a second
+sweep) beside Eq (18) with the FAR factors and the B737-400 AFM rules the paper quotes, plus the
+brake-energy-limited weight trade.
 
-    brake-model sweep scripts/sweeps/jsbsim_vmbe_chart.toml --out out/sweeps/jsbsim_vmbe
-    python scripts/afm_chart.py out/sweeps/jsbsim_vmbe out/afm_chart.png
+    python scripts/afm_chart.py CHART_RESULTS CORRECTIONS_RESULTS out.png
 """
 from __future__ import annotations
 
@@ -17,30 +18,63 @@ import matplotlib.pyplot as plt  # noqa: E402
 from brake_model.analytic import vmbe_for, weight_trade_per_knot  # noqa: E402
 from brake_model.params import load_aircraft  # noqa: E402
 from brake_model.sweep import read_dataset  # noqa: E402
-from brake_model.units import FT, KT  # noqa: E402
+
+AFM_RULES = {"10 kt tailwind": -20.0, "10 kt headwind": 3.0, "2 % downslope": -10.0, "2 % upslope": 4.0}
 
 
-def main(results: Path, out: Path) -> None:
-    df = read_dataset(results)
-    df = df[(df.status == "ok") & df.vmbe_kcas.notna()]   # cases not brake-energy limited have no V_MBE
+def corrections(df):
+    """dV [kt] of each wind/slope case from the level, no-wind case: full dynamics and Eq (18)."""
+    ok = df[(df.status == "ok") & df.vmbe_kcas.notna()]
+    ref = ok[(ok.wind_kt == 0) & (ok.slope_pct == 0)].iloc[0]
+    out = {}
+    for label, w, sl in (("10 kt tailwind", -10, 0), ("10 kt headwind", 10, 0), ("2 % downslope", 0, -2),
+                         ("2 % upslope", 0, 2)):
+        r = ok[(ok.wind_kt == w) & (ok.slope_pct == sl)]
+        if len(r):
+            r = r.iloc[0]
+            out[label] = (r.vmbe_kcas - ref.vmbe_kcas, r.vmbe_kcas_eq18 - ref.vmbe_kcas_eq18)
+    return out
+
+
+def main(chart: Path, corr: Path | None, out: Path) -> None:
     ac = load_aircraft("B737-400")
-    fig, ax = plt.subplots(figsize=(7.5, 5))
-    for i, (alt, g) in enumerate(df.groupby("pressure_altitude_ft")):
+    df = read_dataset(chart)
+    df = df[(df.status == "ok") & df.vmbe_kcas.notna()]
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(13, 5.5), gridspec_kw={"width_ratios": [1.6, 1]})
+    for i, ((alt, oat), g) in enumerate(df.groupby(["pressure_altitude_ft", "oat_c"])):
         g = g.sort_values("mass_kg")
-        ax.plot(g.mass_kg / 1000, g.vmbe_kcas, "o--", color=f"C{i}", label=f"full dynamics (JSBSim), PA {alt:,.0f} ft")
-        ax.plot(g.mass_kg / 1000, [float(vmbe_for(ac, m, pressure_altitude=alt * FT).cas) / KT for m in g.mass_kg],
-                "-", color=f"C{i}", label=f"Eq (18), PA {alt:,.0f} ft")
+        lab = f"PA {alt:,.0f} ft, OAT {oat:.0f} C"
+        ax.plot(g.mass_kg / 1000, g.vmbe_kcas, "o--", color=f"C{i}", label=f"full dynamics, {lab}")
+        ax.plot(g.mass_kg / 1000, g.vmbe_kcas_eq18, "-", color=f"C{i}", label=f"Eq (18), {lab}")
     trade = weight_trade_per_knot(ac, float(vmbe_for(ac, 68_000.0).result.eas))
-    ax.set_title("B737-400 V_MBE: full dynamics against Eq (18)\n"
-                 f"Eq (18) weight trade at 68 t, SL: {-trade:.0f} kg per kt of V1 above V_MBE (AFM: 300)", fontsize=9)
     ax.set_xlabel("takeoff mass [t]")
     ax.set_ylabel("V_MBE [KCAS]")
+    ax.set_title("B737-400 V_MBE, level runway, no wind: full dynamics (JSBSim RTO) and Eq (18)\n"
+                 f"Eq (18) trade at 68 t, SL: {-trade:.0f} kg per kt of V1 above V_MBE (AFM: 300)", fontsize=9)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7)
+    if corr is not None:
+        c = corrections(read_dataset(corr))
+        labels = list(c)
+        x = range(len(labels))
+        ax2.bar([i - 0.27 for i in x], [c[k][0] for k in labels], 0.27, label="full dynamics")
+        ax2.bar(list(x), [c[k][1] for k in labels], 0.27, label="Eq (18), FAR wind factors")
+        ax2.bar([i + 0.27 for i in x], [AFM_RULES[k] for k in labels], 0.27, label="B737-400 AFM rule")
+        ax2.set_xticks(list(x))
+        ax2.set_xticklabels(labels, fontsize=8)
+        ax2.axhline(0, color="k", lw=0.8)
+        ax2.set_ylabel("V_MBE correction [kt]")
+        ax2.set_title("Corrections at 68 t, sea level, 15 C", fontsize=9)
+        ax2.grid(True, axis="y", alpha=0.3)
+        ax2.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(out, dpi=120)
     print(out)
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]), Path(sys.argv[2]) if len(sys.argv) > 2 else Path("afm_chart.png"))
+    args = [Path(a) for a in sys.argv[1:]]
+    if len(args) == 2:
+        main(args[0], None, args[1])
+    else:
+        main(args[0], args[1], args[2])

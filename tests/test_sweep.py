@@ -116,3 +116,19 @@ def test_other_config_refused(tmp_path):
     run_sweep(load_config(write(tmp_path, ANALYTIC)), out, workers=1, limit=1, progress=False)
     with pytest.raises(Exception, match="another sweep config"):
         run_sweep(load_config(write(tmp_path, ANALYTIC.replace("seed = 3", "seed = 4"))), out, workers=1, progress=False)
+
+
+def test_full_dynamics_vmbe_case():
+    """jsbsim-vmbe: the V1 whose RTO puts the available energy into the most loaded brake."""
+    pytest.importorskip("jsbsim")
+    from brake_model.sweep import INPUTS, run_case
+    x = {k: s[3] for k, s in INPUTS["jsbsim-vmbe"].items()}
+    x["mass_kg"] = 68_000.0
+    r = run_case("jsbsim-vmbe", "B737-400", x, ("vmbe_kcas", "vmbe_kcas_eq18", "max_brake_energy_j",
+                                                "available_energy_per_brake_j", "limited_by"))
+    assert r["status"] == "ok", r["error"]
+    assert r["limited_by"] == "brake energy"
+    # the bracketed search ends within 0.5 kt, where E(V1) is noisy by about 0.5 %
+    assert r["max_brake_energy_j"] == pytest.approx(r["available_energy_per_brake_j"], rel=1e-2)
+    # part of the energy goes to tire slip, drag and rolling: the full-dynamics V_MBE is higher than Eq (18)'s
+    assert r["vmbe_kcas"] > r["vmbe_kcas_eq18"] + 5
