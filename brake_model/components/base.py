@@ -142,9 +142,14 @@ class Component:
 
 def heat_node_balance(owner: HeatPort) -> float:
     """Q_flow of the capacity port of a node so that the node's flows sum to zero [W]."""
-    if owner.node is None:
+    node = owner.node
+    if node is None:
         return owner.Q_flow
-    return -sum(p.Q_flow for p in owner.node.ports if p is not owner)
+    q = 0.0
+    for p in node.ports:
+        if p is not owner:
+            q += p.Q_flow
+    return -q
 
 
 class System:

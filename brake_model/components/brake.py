@@ -38,7 +38,8 @@ class CommandSchedule:
         self.rate.append(rate)
 
     def __call__(self, t: float) -> float:
-        i = bisect.bisect_right(self.t, t) - 1
+        # the integrator asks mostly about the present, i.e. the last piece
+        i = len(self.t) - 1 if t >= self.t[-1] else bisect.bisect_right(self.t, t) - 1
         v = self.p[i] + self.rate[i] * (t - self.t[i]) if self.rate[i] else self.p[i]
         return min(max(v, 0.0), self.hi)
 

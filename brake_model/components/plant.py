@@ -129,7 +129,10 @@ class GroundLoads(Component):
                 w.contact.N = self.N_main / self.n
                 w.contact.mu = w.contact.F / w.contact.N if w.contact.N > 0 else 0.0
             return
-        mu_mean = sum(tr.wheel.count * tr.contact.mu for tr in self.tires) / self.n
+        mu_sum = 0.0
+        for tr in self.tires:
+            mu_sum += tr.wheel.count * tr.contact.mu
+        mu_mean = mu_sum / self.n
         n_main = weight_n * self.d1 / (self.wb + mu_mean * self.h)
         if n_main > weight_n:      # a driving (negative) mean mu cannot lift the nose off here
             n_main = weight_n
@@ -178,4 +181,7 @@ class EnergyBooks(Component):
         dydt[o + 4] = bearings
         dydt[o + 5] = L.thrust * v
         dydt[o + 6] = L.gravity * v
-        dydt[o + 7] = sum(k * c.heat.Q_flow for c, k in self.coolers)
+        q = 0.0
+        for c, k in self.coolers:
+            q += k * c.heat.Q_flow
+        dydt[o + 7] = q
