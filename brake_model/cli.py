@@ -227,7 +227,8 @@ def cmd_rto(args: argparse.Namespace) -> None:
                          pressure_altitude=args.pressure_altitude_ft * FT, oat=oat, headwind=args.wind_kt * KT,
                          slope=args.slope_pct / 100.0, surface=args.surface, wear=args.wear,
                          brake_temp=_temp_k("--brake-temp-c", args.brake_temp_c), anti_skid=args.anti_skid,
-                         braking=args.braking)
+                         braking=args.braking, reverse_thrust=args.reverse_thrust, fuel=args.fuel_kg,
+                         main_gear_share=args.cg_main_share)
     res = run_rto(ac, cond)
     summary = dict(res.summary)
     _write_history(args, res.history, summary)
@@ -506,6 +507,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--brake-temp-c", type=_num("--brake-temp-c"), default=100.0)
     r.add_argument("--anti-skid", action=argparse.BooleanOptionalAction, default=True)
     r.add_argument("--braking", choices=("max-manual", "autobrake"), default="max-manual")
+    r.add_argument("--reverse-thrust", action=argparse.BooleanOptionalAction, default=False,
+                   help="reversers on the operating engines (default off, as for the AFM dry ASD)")
+    r.add_argument("--fuel-kg", type=_num("--fuel-kg"), default=None, help="fuel on board (part of --mass-kg)")
+    r.add_argument("--cg-main-share", type=_num("--cg-main-share"), default=None,
+                   help="static share of the weight on the main gear, which places the CG (default 0.91)")
     r.add_argument("--history", default=None, help="FILE.parquet or FILE.csv")
     r.add_argument("--plot", default=None, help="FILE.png")
     r.set_defaults(func=cmd_rto)

@@ -103,6 +103,12 @@ class RtoConditions:
     pedal_time: float = 0.5
     alpha: float = 100.0
     brake_ambient: float | None = None     #: enclosure temperature of the brake cooling [K] (None: OAT)
+    fuel: float | None = None              #: fuel on board [kg] (None: the shipped 737's tank contents)
+    main_gear_share: float | None = None   #: static main-gear share that places the CG (None: parameter set)
+    reverse_thrust: bool = False           #: reversers on the operating engines (off: AFM dry ASD)
+    delay_reverse: float = 2.0             #: reversers selected this long after V1 [s]
+    reverser_effectiveness: float = 0.35   #: reverse thrust / forward thrust at the same setting [-]
+    reverse_cancel_speed: float = 60 * KT  #: reverse back to idle below this CAS [m/s]
     time_limit: float = 120.0
     stop_speed: float = 0.5 * KT
 
@@ -113,8 +119,14 @@ class RtoResult:
     history: pd.DataFrame
 
 
-def _derive_aircraft(ac: AircraftParameters, mass: float, workdir: str) -> str:
-    """Write our B737-400 variant of the shipped 737 into ``workdir``; return its name."""
+def _derive_aircraft(ac: AircraftParameters, mass: float, workdir: str, fuel: float | None = None,
+                     main_share: float | None = None) -> str:
+    """Write our B737-400 variant of the shipped 737 into ``workdir``; return its name.
+
+    ``mass`` is the total [kg]; ``fuel`` [kg] (None: the shipped tank contents) is spread over the
+    tanks in proportion to their capacity, at the CG; ``main_share`` [-] (None: the parameter set's)
+    places the CG so that the mains carry that share of the static weight.
+    """
     js = _jsbsim()
     src = os.path.join(js.get_default_root_dir(), "aircraft", "737", "737.xml")
     if not os.path.isfile(src):
@@ -130,11 +142,18 @@ def _derive_aircraft(ac: AircraftParameters, mass: float, workdir: str) -> str:
     contacts = root.find("ground_reactions").findall("contact")  # type: ignore[union-attr]
     x_main = float(contacts[LEFT].find("location/x").text)  # type: ignore[union-attr,arg-type]
     contacts[NOSE].find("location/x").text = f"{x_main - wb_in:.3f}"  # type: ignore[union-attr]
-    x_cg = x_main - (1.0 - a.main_gear_static_share) * wb_in
+    share = a.main_gear_static_share if main_share is None else check("main_share", main_share, "-", lo=0.8, hi=0.97)
+    x_cg = x_main - (1.0 - share) * wb_in
     mb = root.find("mass_balance")
     mb.find("location[@name='CG']/x").text = f"{x_cg:.3f}"  # type: ignore[union-attr]
+    tanks = root.find("propulsion").findall("tank")  # type: ignore[union-attr]
+    capacity = [float(t.find("capacity").text) for t in tanks]  # type: ignore[union-attr,arg-type]
+    if fuel is not None:
+        check("fuel", fuel, "kg", lo=0.0, hi=sum(capacity) * LB)
+        for t, cap in zip(tanks, capacity):
+            t.find("contents").text = f"{fuel / LB * cap / sum(capacity):.3f}"  # type: ignore[union-attr]
     fuel_lb = 0.0
-    for tank in root.find("propulsion").findall("tank"):  # type: ignore[union-attr]
+    for tank in tanks:
         tank.find("location/x").text = f"{x_cg:.3f}"  # type: ignore[union-attr]
         fuel_lb += float(tank.find("contents").text)  # type: ignore[union-attr,arg-type]
     empty_lb = mass / LB - fuel_lb
@@ -179,6 +198,10 @@ class JsbsimRto:
         check("slope", c.slope, "rad", lo=-0.05, hi=0.05)
         check("headwind", c.headwind, "m/s", lo=-30.0, hi=50.0)
         check("time_limit", c.time_limit, "s", lo=1.0, hi=600.0)
+        check("reverser_effectiveness", c.reverser_effectiveness, "-", lo=0.0, hi=0.8)
+        check("delay_reverse", c.delay_reverse, "s", lo=0.0, hi=30.0)
+        if c.fuel is not None and c.fuel >= c.mass:
+            raise ParameterError("fuel", c.fuel, "kg", f"< mass = {c.mass:g}")
         check_choice("braking", c.braking, ("max-manual", "autobrake"))
         ac.require("friction", "aero")
         return c
@@ -188,7 +211,7 @@ class JsbsimRto:
         ac, c = self.ac, self.c
         work = tempfile.mkdtemp(prefix="brake-model-jsbsim-")
         try:
-            name = _derive_aircraft(ac, c.mass, work)
+            name = _derive_aircraft(ac, c.mass, work, c.fuel, c.main_gear_share)
             root = js.get_default_root_dir()
             with _QuietStdout():
                 fdm = js.FGFDMExec(None)
@@ -243,6 +266,7 @@ class JsbsimRto:
         n_h, n_mass = node("position/h-sl-ft"), node("inertia/mass-slugs")
         n_lift, n_drag = node("forces/fwz-aero-lbs"), node("forces/fwx-aero-lbs")
         n_thr = [node(f"propulsion/engine[{i}]/thrust-lbs") for i in range(2)]
+        n_rev = [node(f"propulsion/engine[{i}]/reverser-angle-rad") for i in range(2)]
         n_roll = [node(f"gear/unit[{i}]/rolling_friction_coeff") for i in range(3)]
         n_spoiler_cmd, n_spoiler_pos = node("fcs/spoiler-cmd-norm"), node("fcs/spoiler-pos-norm")
         n_slope = node("external_reactions/slope/magnitude")
@@ -307,6 +331,14 @@ class JsbsimRto:
                         th.set_double_value(0.0)
                 if t >= t_v1 + c.delay_spoilers:
                     n_spoiler_cmd.set_double_value(1.0)
+                if c.reverse_thrust and t >= t_v1 + c.delay_reverse:
+                    # the reversers turn the operating engines' thrust by arccos(-effectiveness); max
+                    # reverse until the cancel speed, then reverse idle
+                    for i, (rev, th) in enumerate(zip(n_rev, throttles)):
+                        if i == 0 and failed:
+                            continue
+                        rev.set_double_value(math.acos(-c.reverser_effectiveness))
+                        th.set_double_value(1.0 if vc > c.reverse_cancel_speed else 0.0)
                 if t >= t_v1 + c.delay_brakes:
                     if t_brakes is None:
                         t_brakes, x_brakes = t, n_x.get_double_value()

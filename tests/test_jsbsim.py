@@ -138,3 +138,22 @@ def test_cli_rto(tmp_path):
     r = subprocess.run([sys.executable, "-m", "brake_model.cli", "rto", "--aircraft", "A380", "--mass-kg", "6e4",
                         "--v1-kt", "130"], capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and r.stderr.count("\n") == 1
+
+
+def test_reverse_thrust_cg_and_fuel(b737):
+    base = dict(mass=62_000.0, v1=70.0, start_speed=65.0)
+    ref = run_rto(b737, RtoConditions(**base))
+    rev = run_rto(b737, RtoConditions(reverse_thrust=True, **base))
+    # reversers take part of the energy: a shorter stop and less brake energy
+    assert rev.summary["braking_distance_m"] < ref.summary["braking_distance_m"]
+    assert rev.summary["energy_brakes_j"] < ref.summary["energy_brakes_j"]
+    assert rev.history["thrust_n"].min() < -10_000            # thrust really reverses
+    assert rev.summary["energy_balance_rel_error"] < 0.01
+    # the CG set per run: the static main-gear share follows it (loads at the first step)
+    for share in (0.88, 0.94):
+        h = run_rto(b737, RtoConditions(main_gear_share=share, fuel=8_000.0, **base)).history
+        mains = h["normal_load_left_n"].iloc[0] + h["normal_load_right_n"].iloc[0]
+        total = mains + h["normal_load_nose_n"].iloc[0]
+        assert mains / total == pytest.approx(share, abs=0.01)
+    with pytest.raises(ParameterError, match="fuel"):
+        run_rto(b737, RtoConditions(fuel=70_000.0, **base))
