@@ -24,10 +24,9 @@ import shutil
 import tempfile
 import time
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
 import pandas as pd
 
 from . import atmosphere
@@ -303,7 +302,6 @@ class JsbsimRto:
         rows: list[list[float]] = []       # one row per step; SI values, converted once at the end
         e = dict(aero=0.0, prop=0.0, gear=0.0, external=0.0, brake_applied=0.0)
         ke0 = None
-        h0 = n_h.get_double_value() * FT
         max_gs = 0.0
         max_lat = 0.0
         psi0 = n_psi.get_double_value()
@@ -438,7 +436,6 @@ class JsbsimRto:
         e_slip = sum(ws.e_slip - b[1] for ws, b in zip(wheels, books0))
         e_bear = sum(ws.e_bearing - b[2] for ws, b in zip(wheels, books0))
         m = n_mass.get_double_value() * SLUG
-        v_end = n_vg.get_double_value() * FT
         h_end = n_h.get_double_value() * FT
         d_ke = 0.5 * ke0["m"] * ke0["v2"] - 0.5 * m * self._speed2()
         d_rot = ke0["rot"] - sum(g.kinetic_energy() for g in gears)

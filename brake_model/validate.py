@@ -177,7 +177,7 @@ def _write_reports(out: Path, ctx: Context, summary: pd.DataFrame, sections, ela
             f"heat stack); {'quick' if ctx.quick else 'full'} run in {elapsed:.1f} s. "
             f"**{n_pass} of {len(summary)} rows pass.**\n")
     md = [head, "## Summary\n", _md_table(summary.drop(columns=["note"])), ""]
-    h = [f"<html><head><meta charset='utf-8'><title>brake-model validation</title><style>"
+    h = ["<html><head><meta charset='utf-8'><title>brake-model validation</title><style>"
          "body{font-family:sans-serif;max-width:1100px;margin:auto} table{border-collapse:collapse;font-size:13px}"
          "td,th{border:1px solid #ccc;padding:3px 6px} .fail{background:#fdd}</style></head><body>",
          f"<h1>Validation against Daidzic (2017)</h1><p>Parameter set <code>{html.escape(ctx.aircraft)}</code>; "

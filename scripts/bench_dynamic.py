@@ -32,7 +32,7 @@ def main() -> None:
     load = 0.91 * 68_000 * G0 / 2
     t0 = time.perf_counter()
     v = 80.0
-    for k in range(n):
+    for _ in range(n):
         f = g.step(v, load, 2.0e7)
         v = max(v - 2 * f / 68_000 * dt, 5.0)
     per = (time.perf_counter() - t0) / n * 1e6

@@ -8,7 +8,7 @@ CELLS = [
            "analytic and the dynamic models, and a JSBSim rejected takeoff, through the public Python API. "
            "Paper: Daidzic (2017), JATE 6(2) 2-25."),
     ("code", "import numpy as np\nimport pandas as pd\nimport matplotlib\nmatplotlib.use('Agg')\n"
-             "import matplotlib.pyplot as plt\n\nfrom brake_model import load_aircraft\n"
+             "\nfrom brake_model import load_aircraft\n"
              "from brake_model.analytic import vmbe_for, stop_for\nfrom brake_model.dynamic import DynamicConfig, run_stop\n"
              "from brake_model.units import KT, FT, ZERO_C\n\nac = load_aircraft('B737-400')\n"
              "paper = load_aircraft('B737-400:as-computed')"),

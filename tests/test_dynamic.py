@@ -1,11 +1,10 @@
 """The Modelica-style component model and the full nonlinear ground roll (issue 3)."""
-import math
 
 import numpy as np
 import pytest
 
 from brake_model.analytic import stop_for
-from brake_model.components.base import HeatPort, System, connect
+from brake_model.components.base import System, connect
 from brake_model.components.control import AntiSkid
 from brake_model.components.thermal import Convection, LumpedHeatStack
 from brake_model.components.wheel import Wheel

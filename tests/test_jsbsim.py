@@ -98,7 +98,7 @@ def test_two_parallel_processes():
     procs = [subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
              for _ in range(2)]
     outs = [p.communicate(timeout=120) for p in procs]
-    for p, (out, err) in zip(procs, outs):
+    for p, (_, err) in zip(procs, outs):
         assert p.returncode == 0, err
         assert "Could not bind" not in err
     d = [json.loads(o.strip().splitlines()[-1])["d"] for o, _ in outs]

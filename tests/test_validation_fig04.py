@@ -12,7 +12,7 @@ SPEC.loader.exec_module(fig04)
 def test_figure4_curves(tmp_path):
     df = fig04.data()
     assert set(df["pressure_altitude_ft"]) == {0.0, 3600.0, 7500.0}
-    for alt, g in df.groupby("pressure_altitude_ft"):
+    for _, g in df.groupby("pressure_altitude_ft"):
         v = g["vmbe_keas"].to_numpy()
         m = g["mass_kg"].to_numpy()
         assert (v[1:] < v[:-1]).all()                                            # falls with weight

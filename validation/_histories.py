@@ -16,7 +16,7 @@ import pandas as pd
 
 from brake_model.analytic import stop_for
 from brake_model.dynamic import DynamicConfig, run_stop
-from brake_model.units import KT, KT_ADMIRALTY, ZERO_C
+from brake_model.units import KT, KT_ADMIRALTY
 
 SPEEDS_KT = (150.0, 160.0, 170.0)
 MASSES_T = (65.0, 68.0)
