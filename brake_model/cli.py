@@ -58,7 +58,7 @@ def _emit(summary: dict[str, Any], rows: Sequence[Row], as_json: bool, title: st
     lw = max(len(r[1]) for r in rows)
     vals = [_fmt(summary.get(r[0]), r[3]) for r in rows]
     vw = max(len(v) for v in vals)
-    for (_, label, unit, _fmt), v in zip(rows, vals):
+    for (_, label, unit, _f), v in zip(rows, vals):
         print(f"  {label:<{lw}}  {v:>{vw}}  {unit}")
 
 
