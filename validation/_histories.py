@@ -101,3 +101,19 @@ def notes(df: pd.DataFrame) -> str:
         lines.append(f"- {r.model}, {r.mass_t:.0f} t, {r.speed_kt:.0f} kt: {r.peak_temp_c:.1f} C, "
                      f"{r.stop_time_s:.2f} s")
     return "\n".join(lines)
+
+
+def figure_functions(wear: float, title: str):
+    """``data``, ``draw`` and ``notes`` of the figure of one wear state (Figures 7 and 8)."""
+    from pathlib import Path
+
+    def data_(ctx) -> pd.DataFrame:
+        return histories(ctx, wear)
+
+    def draw_(df: pd.DataFrame, path, ctx=None) -> Path:
+        draw(df, path, title)
+        return Path(path)
+
+    def notes_(df: pd.DataFrame, ctx) -> str:
+        return notes(df)
+    return data_, draw_, notes_

@@ -3,25 +3,8 @@
 (see _histories.py for the conditions)."""
 from __future__ import annotations
 
-from pathlib import Path
-
-import pandas as pd
-
 from brake_model.validate import load_script
 
 TITLE = "Figure 8: temperature and speed histories, worn brakes (three models)"
-WEAR = 1.0
 H = load_script("_histories")
-
-
-def data(ctx) -> pd.DataFrame:
-    return H.histories(ctx, WEAR)
-
-
-def draw(df: pd.DataFrame, path, ctx=None) -> Path:
-    H.draw(df, path, TITLE)
-    return Path(path)
-
-
-def notes(df: pd.DataFrame, ctx) -> str:
-    return H.notes(df)
+data, draw, notes = H.figure_functions(1.0, TITLE)
