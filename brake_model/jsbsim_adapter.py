@@ -27,8 +27,10 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
+from . import _cosim_kernel as _kernel
 from . import atmosphere
 from ._checks import check, check_choice
 from .cosim import GearBrakes
@@ -119,12 +121,13 @@ class RtoResult:
 
 
 def _derive_aircraft(ac: AircraftParameters, mass: float, workdir: str, fuel: float | None = None,
-                     main_share: float | None = None) -> str:
+                     main_share: float | None = None, systems: bool = True) -> str:
     """Write our B737-400 variant of the shipped 737 into ``workdir``; return its name.
 
     ``mass`` is the total [kg]; ``fuel`` [kg] (None: the shipped tank contents) is spread over the
     tanks in proportion to their capacity, at the CG; ``main_share`` [-] (None: the parameter set's)
-    places the CG so that the mains carry that share of the static weight.
+    places the CG so that the mains carry that share of the static weight. ``systems``: add our
+    pilot and energy-book systems (:func:`_add_systems`; off only to benchmark without them).
     """
     js = _jsbsim()
     src = os.path.join(js.get_default_root_dir(), "aircraft", "737", "737.xml")
@@ -167,10 +170,93 @@ def _derive_aircraft(ac: AircraftParameters, mass: float, workdir: str, fuel: fl
     d = ET.SubElement(force, "direction")
     for k, v in (("x", 1.0), ("y", 0.0), ("z", 0.0)):   # LOCAL x is north: the runway heading
         ET.SubElement(d, k).text = str(v)
+    if systems:
+        _add_systems(root)
     name = "bm737"
     os.makedirs(os.path.join(workdir, name), exist_ok=True)
     tree.write(os.path.join(workdir, name, f"{name}.xml"))
     return name
+
+
+_GROUPS = ("aero", "prop", "gear", "external")
+
+
+def _fn(parent: ET.Element, expr: Any) -> None:
+    """Append a JSBSim function expression: a float, a property path, or (op, *args)."""
+    if isinstance(expr, (int, float)):
+        ET.SubElement(parent, "value").text = repr(float(expr))
+    elif isinstance(expr, str):
+        ET.SubElement(parent, "property").text = expr
+    else:
+        e = ET.SubElement(parent, expr[0])
+        for a in expr[1:]:
+            _fn(e, a)
+
+
+def _add_systems(root: ET.Element) -> None:
+    """Our systems, evaluated by JSBSim's FCS at the start of every step (before the forces):
+
+    * ``bm/pilot``: the pilot holds the centreline with nose-wheel steering and rudder, a PD on
+      the wrapped heading error plus the lateral offset (the runway heads north; the offset is
+      the longitude change times R cos(lat)). In JSBSim a positive steering command yaws right
+      and a positive rudder command yaws left.
+    * ``bm/energy``: the work of each force group (aerodynamics, propulsion, gear, external) in
+      every step, F . (V_start + V_end) / 2 dt with all three body components (after an engine
+      failure the airplane yaws, and side forces do work too), summed [ft lbf]. The FCS runs
+      before the forces of a step, so it adds the work of the step before: the forces JSBSim
+      integrated in it (their properties still hold them) with the velocities at its two ends.
+      Read after the first step with brakes on and at the stop, these are the stop's books. The
+      channel runs only while ``bm/books-on`` is set (from brakes-on).
+    """
+    fcs = root.find("flight_control")
+    at = list(root).index(fcs) if fcs is not None else len(root)
+    sysm = ET.Element("system", name="brake-model")
+    root.insert(at, sysm)       # systems run before the flight controls that read the commands
+    for prop, value in (("bm/psi0-rad", 0.0), ("bm/lon0-rad", 0.0), ("bm/r-cos-lat-m", 6_378_137.0),
+                        ("bm/books-on", 0.0)):
+        ET.SubElement(sysm, "property", value=repr(value)).text = prop
+    pilot = ET.SubElement(sysm, "channel", name="bm-pilot")
+
+    def fcs_function(channel: ET.Element, name: str, expr: Any, output: str | None = None,
+                     clip: tuple[float, float] | None = None) -> None:
+        c = ET.SubElement(channel, "fcs_function", name=name)
+        _fn(ET.SubElement(c, "function"), expr)
+        if clip is not None:
+            cl = ET.SubElement(c, "clipto")
+            ET.SubElement(cl, "min").text = repr(clip[0])
+            ET.SubElement(cl, "max").text = repr(clip[1])
+        if output is not None:
+            ET.SubElement(c, "output").text = output
+
+    fcs_function(pilot, "bm/lateral-m", ("product", ("difference", "position/long-gc-rad", "bm/lon0-rad"),
+                                         "bm/r-cos-lat-m"))
+    d_psi = ("difference", "attitude/psi-rad", "bm/psi0-rad")
+    fcs_function(pilot, "bm/heading-error-rad", ("atan2", ("sin", d_psi), ("cos", d_psi)))
+    fcs_function(pilot, "bm/yaw-right-cmd",
+                 ("sum", ("product", -HEADING_GAIN, ("sum", "bm/heading-error-rad",
+                                                     ("product", LATERAL_GAIN, "bm/lateral-m"))),
+                  ("product", -YAW_RATE_GAIN, "velocities/r-rad_sec")), "fcs/steer-cmd-norm", (-1.0, 1.0))
+    fcs_function(pilot, "bm/rudder-cmd", ("product", -1.0, "bm/yaw-right-cmd"), "fcs/rudder-cmd-norm")
+    # the books are kept only once the stop's books begin (their first step is discarded)
+    energy = ET.SubElement(sysm, "channel", name="bm-energy", execute="bm/books-on")
+    for g in _GROUPS:
+        # the work of the step before: JSBSim advances the velocity with Adams-Bashforth 2, so the
+        # force that acted over that step is 1.5 F_j - 0.5 F_(j-1); it moved the airplane at the
+        # mean of the velocities at the step's two ends
+        fcs_function(energy, f"bm/work-{g}-ftlbf",
+                     ("product", 0.5, "simulation/dt",
+                      ("sum", *[("product",
+                                 ("difference", ("product", 1.5, f"forces/fb{ax}-{g}-lbs"),
+                                  ("product", 0.5, f"bm/fb{ax}-{g}-prev-lbs")),
+                                 ("sum", f"velocities/{vel}-fps", f"bm/{vel}-prev-fps"))
+                                for ax, vel in zip("xyz", "uvw")])))
+        acc = ET.SubElement(energy, "summer", name=f"bm/energy-{g}-ftlbf")
+        ET.SubElement(acc, "input").text = f"bm/energy-{g}-ftlbf"
+        ET.SubElement(acc, "input").text = f"bm/work-{g}-ftlbf"
+        for ax in "xyz":
+            fcs_function(energy, f"bm/fb{ax}-{g}-prev-lbs", f"forces/fb{ax}-{g}-lbs")
+    for vel in "uvw":
+        fcs_function(energy, f"bm/{vel}-prev-fps", f"velocities/{vel}-fps")
 
 
 class JsbsimRto:
@@ -250,18 +336,15 @@ class JsbsimRto:
             fdm["atmosphere/wind-north-fps"] = -c.headwind / FT
         n_vg, n_vc, n_u, n_w, n_v = (node(p) for p in ("velocities/vg-fps", "velocities/vc-kts", "velocities/u-fps",
                                                         "velocities/w-fps", "velocities/v-fps"))
+        self._n_uvw = (n_u, n_v, n_w)
         self._speed2 = lambda: (n_u.get_double_value() ** 2 + n_v.get_double_value() ** 2
                                 + n_w.get_double_value() ** 2) * FT * FT
-        # body-axis force components of each group, for their power F . V (all three components:
-        # after an engine failure the airplane yaws, and side forces do work too)
-        groups = {g: [node(f"forces/fb{ax}-{g}-lbs") for ax in "xyz"] for g in ("aero", "prop", "gear", "external")}
-        n_psi, n_r = node("attitude/psi-rad"), node("velocities/r-rad_sec")
-        n_steer, n_rudder = node("fcs/steer-cmd-norm"), node("fcs/rudder-cmd-norm")
-        n_lon = node("position/long-gc-rad")
-
-        def lateral() -> float:
-            """East offset from the start [m] (the runway heads north): signed, from the longitude."""
-            return (n_lon.get_double_value() - lon_start) * r_earth_cos_lat
+        # body-axis force components of each group, for the power F . V at the ends of the stop
+        # (the books in between are integrated by JSBSim's FCS, see _add_systems)
+        groups = {g: [node(f"forces/fb{ax}-{g}-lbs") for ax in "xyz"] for g in _GROUPS}
+        n_energy = {g: node(f"bm/energy-{g}-ftlbf") for g in _GROUPS}
+        n_lat = node("bm/lateral-m")
+        n_books_on = node("bm/books-on")
         n_h, n_mass = node("position/h-sl-ft"), node("inertia/mass-slugs")
         n_lift, n_drag = node("forces/fwz-aero-lbs"), node("forces/fwx-aero-lbs")
         n_thr = [node(f"propulsion/engine[{i}]/thrust-lbs") for i in range(2)]
@@ -277,6 +360,10 @@ class JsbsimRto:
         mu_roll = [n.get_double_value() for n in n_roll]
         weight_lbf = n_mass.get_double_value() * G0_FPS2
         n_slope.set_double_value(-weight_lbf * math.sin(c.slope))   # along +north (the heading): downhill pushes
+        # the pilot's references: the heading and the centreline at the start
+        node("bm/psi0-rad").set_double_value(node("attitude/psi-rad").get_double_value())
+        node("bm/lon0-rad").set_double_value(node("position/long-gc-rad").get_double_value())
+        node("bm/r-cos-lat-m").set_double_value(6_378_137.0 * math.cos(fdm["position/lat-gc-rad"]))
         v_start = n_vg.get_double_value() * FT
         ambient = c.oat if c.oat is not None else float(atmosphere.isa_temperature(c.pressure_altitude))
         if c.brake_ambient is not None:
@@ -293,43 +380,54 @@ class JsbsimRto:
         t_fail = t_v1 = t_brakes = None
         x_brakes = None
         failed = False
-        columns = ["time_s", "position_m", "ground_speed_mps", "cas_kt", "decel_mps2", "thrust_n", "thrust_0_n",
-                   "thrust_1_n", "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_left_n",
-                   "normal_load_right_n", "braking_force_left_n", "braking_force_right_n", "pressure_cmd_psi"]
+        # JSBSim's part of the history, one tuple per step (JSBSim's units, converted at the end)
+        columns = ["position_m", "cas_kt", "thrust_0_n", "thrust_1_n", "drag_n", "lift_n", "spoiler_pos",
+                   "normal_load_nose_n", "lateral_offset_m"]
+        rows: list[tuple[float, ...]] = []
+        # the brake model's part, recorded by the kernel (two_gears_step's record layout); the loop
+        # ends within 2 time limits plus the brakes' delay, so the record never fills
+        rows_per_gear = gears[0].W.shape[0]
+        rec_ids = [f"{side}{j}" for side in ("left", "right") for j in range(rows_per_gear)]
+        gear_columns = list(_kernel.REC_HEAD) + [k.format(w) for w in rec_ids for k in WHEEL_COLUMNS]
         wheel_ids = [f"{side}{j}" for g, side in zip(gears, ("left", "right")) for j in range(g.n)]
-        columns += [k.format(w) for w in wheel_ids for k in WHEEL_COLUMNS]
-        all_wheels = [ws for g in gears for ws in g.wheels]
-        rows: list[list[float]] = []       # one row per step; SI values, converted once at the end
-        e = dict(aero=0.0, prop=0.0, gear=0.0, external=0.0, brake_applied=0.0)
+        max_steps = int((2.0 * c.time_limit + c.delay_brakes + 1.0) * HZ)
+        S = GearBrakes.bank(gears, dict(mu_roll=[mu_roll[LEFT], mu_roll[RIGHT]], ambient=ambient, lbf=LBF),
+                            record_rows=max_steps)
+        E = S[_kernel.bank_layout(2, rows_per_gear, gears[0].G.shape[0])[0]]
         ke0 = None
-        max_gs = 0.0
-        max_lat = 0.0
-        psi0 = n_psi.get_double_value()
-        lon_start = n_lon.get_double_value()
-        r_earth_cos_lat = 6_378_137.0 * math.cos(fdm["position/lat-gc-rad"])
-        v_prev = v_start
-        wall0 = time.perf_counter()
+        books0: list[tuple[float, float, float]] = []
+        books_b = None
         n_steps = 0
-        p_cmd = 0.0
-        while True:
-            vg = n_vg.get_double_value() * FT
-            vc = n_vc.get_double_value() * KT
-            # the RTO sequence
-            if c.vef is not None and not failed and vc >= c.vef:
-                fdm["propulsion/active_engine"] = 0
-                fdm["propulsion/cutoff_cmd"] = 1
-                fdm["propulsion/active_engine"] = -1
-                throttles[0].set_double_value(0.0)
-                failed, t_fail = True, t
-            if t_v1 is None and vc >= c.v1:
-                t_v1 = t
-            if t_v1 is not None:
-                if t >= t_v1 + c.delay_throttle:
-                    for th in throttles:
-                        th.set_double_value(0.0)
-                if t >= t_v1 + c.delay_spoilers:
-                    n_spoiler_cmd.set_double_value(1.0)
-                if c.reverse_thrust and t >= t_v1 + c.delay_reverse:
+        # bound methods, looked up once (the loop runs at 120 Hz of simulated time)
+        get_vg, get_vc, get_x = n_vg.get_double_value, n_vc.get_double_value, n_x.get_double_value
+        get_thr0, get_thr1 = n_thr[0].get_double_value, n_thr[1].get_double_value
+        get_drag, get_lift = n_drag.get_double_value, n_lift.get_double_value
+        get_sp, get_lat = n_spoiler_pos.get_double_value, n_lat.get_double_value
+        z_nose, z_left, z_right = (units[i].get_body_z_force for i in (NOSE, LEFT, RIGHT))
+        set_roll_l, set_roll_r = n_roll[LEFT].set_double_value, n_roll[RIGHT].set_double_value
+        step, run, append = _kernel.two_gears_step, fdm.run, rows.append
+        vef = math.inf if c.vef is None else c.vef
+        v1, stop_speed = c.v1, c.stop_speed
+        t_limit = c.time_limit            # to reach V1; then, from brakes-on, to stop
+        snap = False            # read the books' start after this step
+
+        def sequence(t: float, vg: float, vc: float) -> bool:
+            """The stopping actions after V1 (AC 25-7), each after its delay; True once all are
+            taken and nothing is left to sequence."""
+            nonlocal t_brakes, x_brakes, ke0, books0, t_limit, snap
+            done = True
+            if t >= t_v1 + c.delay_throttle:
+                for th in throttles:
+                    th.set_double_value(0.0)
+            else:
+                done = False
+            if t >= t_v1 + c.delay_spoilers:
+                n_spoiler_cmd.set_double_value(1.0)
+            else:
+                done = False
+            if c.reverse_thrust:
+                done = False
+                if t >= t_v1 + c.delay_reverse:
                     # the reversers turn the operating engines' thrust by arccos(-effectiveness); max
                     # reverse until the cancel speed, then reverse idle
                     for i, (rev, th) in enumerate(zip(n_rev, throttles)):
@@ -337,81 +435,117 @@ class JsbsimRto:
                             continue
                         rev.set_double_value(math.acos(-c.reverser_effectiveness))
                         th.set_double_value(1.0 if vc > c.reverse_cancel_speed else 0.0)
-                if t >= t_v1 + c.delay_brakes:
-                    if t_brakes is None:
-                        t_brakes, x_brakes = t, n_x.get_double_value()
-                        ke0 = None
-                    ramp = 1.0 if c.braking == "autobrake" or c.pedal_time <= 0 else min((t - t_brakes) / c.pedal_time, 1.0)
-                    p_cmd = p_max * ramp
-            elif t > c.time_limit:
-                raise SolverError(f"the airplane did not reach V1 = {c.v1 / KT:.1f} KCAS within {c.time_limit:g} s "
-                                  f"(CAS {vc / KT:.1f} kt)", t)
-            if t_brakes is not None and vg < c.stop_speed:
+            if t >= t_v1 + c.delay_brakes:
+                if t_brakes is None:
+                    t_brakes, x_brakes = t, get_x()
+                    t_limit = t + c.time_limit
+                    # the books start here: the state after the last step, before the next
+                    ke0 = dict(m=n_mass.get_double_value() * SLUG, v=vg, v2=self._speed2(),
+                               h=n_h.get_double_value() * FT, rot=sum(g.kinetic_energy() for g in gears), t=t)
+                    books0 = [(ws.e_brake, ws.e_slip, ws.e_bearing) for g in gears for ws in g.wheels]
+                    E[_kernel.E_WORK] = 0.0
+                    n_books_on.set_double_value(1.0)
+                    snap = True
+                ramp = 1.0 if c.braking == "autobrake" or c.pedal_time <= 0 else \
+                    min((t - t_brakes) / c.pedal_time, 1.0)
+                E[_kernel.E_PCMD] = p_max * ramp
+                done = done and ramp >= 1.0
+            else:
+                done = False
+            return done
+
+        stopping = False        # all the stopping actions taken (nothing left to sequence)
+        _kernel.warm_up()
+        wall0 = time.perf_counter()
+        ft, kt = FT, KT
+        while True:
+            vg = get_vg() * ft
+            vc = get_vc() * kt
+            if not stopping:
+                if vc >= vef and not failed:
+                    # engine failure: the engine really stops (a cutoff; a running-flag reset relights)
+                    fdm["propulsion/active_engine"] = 0
+                    fdm["propulsion/cutoff_cmd"] = 1
+                    fdm["propulsion/active_engine"] = -1
+                    throttles[0].set_double_value(0.0)
+                    failed, t_fail = True, t
+                if t_v1 is None:
+                    if vc >= v1:
+                        t_v1 = t
+                    elif t > t_limit:
+                        raise SolverError(f"the airplane did not reach V1 = {v1 / KT:.1f} KCAS within "
+                                          f"{c.time_limit:g} s (CAS {vc / KT:.1f} kt)", t)
+                if t_v1 is not None:
+                    stopping = sequence(t, vg, vc)
+            if vg < stop_speed and t_brakes is not None:
                 v_final = vg
                 break
-            if t_brakes is not None and t - t_brakes > c.time_limit:
+            if t > t_limit and t_brakes is not None:
                 raise SolverError(f"the airplane did not stop within {c.time_limit:g} s of brakes on", t)
-            # brakes: co-simulation of each main gear, applied through the contact's friction
-            loads = [-units[i].get_body_z_force() * LBF for i in (LEFT, RIGHT)]
-            forces = []
-            for g, i, nl in zip(gears, (LEFT, RIGHT), loads):
-                f = g.step(vg, nl, p_cmd)
-                forces.append(f)
-                n_roll[i].set_double_value(mu_roll[i] + (f / nl if nl > 1.0 else 0.0))
-            # energy books (power of each force group along the body velocity) from this step's state
-            # the pilot keeps the airplane on the centreline: nose-wheel steering and rudder (PD on the
-            # wrapped heading error plus the lateral offset). In JSBSim a positive steering command
-            # yaws right and a positive rudder command yaws left.
-            lat = lateral()
-            d_psi = n_psi.get_double_value() - psi0
-            d_psi = math.atan2(math.sin(d_psi), math.cos(d_psi))
-            yaw_right = -HEADING_GAIN * (d_psi + LATERAL_GAIN * lat) - YAW_RATE_GAIN * n_r.get_double_value()
-            yaw_right = 1.0 if yaw_right > 1.0 else (-1.0 if yaw_right < -1.0 else yaw_right)
-            n_steer.set_double_value(yaw_right)
-            n_rudder.set_double_value(-yaw_right)
-            max_lat = max(max_lat, abs(lat))
-            if t_brakes is not None:
-                if ke0 is None:
-                    ke0 = dict(m=n_mass.get_double_value() * SLUG, v=vg, v2=self._speed2(),
-                               h=n_h.get_double_value() * FT,
-                               rot=sum(g.kinetic_energy() for g in gears), t=t)
-                    e = dict(aero=0.0, prop=0.0, gear=0.0, external=0.0, brake_applied=0.0)
-                    books0 = [(ws.e_brake, ws.e_slip, ws.e_bearing) for g in gears for ws in g.wheels]
-                e["brake_applied"] += sum(forces) * vg * dt
-            max_gs = max(max_gs, vg)
-            # history (JSBSim's wind-axis aerodynamic forces are [drag, side, lift], positive as named)
-            thr0, thr1 = n_thr[0].get_double_value() * LBF, n_thr[1].get_double_value() * LBF
-            row = [t, n_x.get_double_value(), vg, vc / KT, (v_prev - vg) / dt if n_steps else 0.0, thr0 + thr1,
-                   thr0, thr1, n_drag.get_double_value() * LBF, n_lift.get_double_value() * LBF,
-                   n_spoiler_pos.get_double_value(), -units[NOSE].get_body_z_force() * LBF, loads[0], loads[1],
-                   forces[0], forces[1], p_cmd]
-            for ws in all_wheels:
-                row += (ws.slip, ws.w, ws.p, ws.mu_brake, ws.T)
-            rows.append(row)
-            v_prev = vg
-            fdm.run()
+            # brakes: both main gears co-simulated in one compiled call, applied through each
+            # contact's friction (mu_roll + F / N)
+            mu_l, mu_r = step(S, vg, z_left(), z_right())
+            set_roll_l(mu_l)
+            set_roll_r(mu_r)
+            append((get_x(), vc, get_thr0(), get_thr1(), get_drag(), get_lift(), get_sp(), z_nose(), get_lat()))
+            run()
             n_steps += 1
             t += dt
-            if t_brakes is not None:
-                # the forces JSBSim reports after a step are those it integrated in that step (with
-                # the friction just written); take their power with the velocity after the step
-                u, vv, w = n_u.get_double_value(), n_v.get_double_value(), n_w.get_double_value()
-                for key, (fx, fy, fz) in groups.items():
-                    e[key] += (fx.get_double_value() * u + fy.get_double_value() * vv
-                               + fz.get_double_value() * w) * LBF * FT * dt
+            if snap:
+                # JSBSim's sums hold, after the first step with brakes on, the work of
+                # every step before it (see _add_systems): the stop's books start from here
+                books_b = {g: n.get_double_value() for g, n in n_energy.items()}
+                snap = False
         wall = time.perf_counter() - wall0
+        if books_b is None:
+            raise SolverError("the airplane stopped before the brakes came on", t)
+        # the books of the stop: the sums' increase, plus the last step's work (JSBSim would add it
+        # at the start of the next step)
+        uvw = [n.get_double_value() for n in self._n_uvw]
+        prev = [node(f"bm/{vel}-prev-fps").get_double_value() for vel in "uvw"]
+        e: dict[str, float] = {}
+        for g, comps in groups.items():
+            f_prev = [node(f"bm/fb{ax}-{g}-prev-lbs").get_double_value() for ax in "xyz"]
+            w_last = 0.5 * dt * sum((1.5 * f.get_double_value() - 0.5 * fp) * (a + b)
+                                    for f, fp, a, b in zip(comps, f_prev, uvw, prev))
+            e[g] = (n_energy[g].get_double_value() - books_b[g] + w_last) * LBF * FT
+        e["brake_applied"] = float(E[_kernel.E_WORK])
         # held by the brakes afterwards: below the stop speed the co-simulated tire force vanishes with
         # the slip (regularised at standstill), so the parking brake (JSBSim's own brakes, static
         # friction) holds the airplane against the idle thrust; check it for HOLD_TIME
         hold_max = self._hold(fdm, n_vg, n_roll, mu_roll)
-        hist = pd.DataFrame(rows, columns=columns)
-        hist["pressure_cmd_psi"] /= PSI
+        jsb = pd.DataFrame(rows, columns=columns)
+        rec = pd.DataFrame(GearBrakes.record(S), columns=gear_columns)
+        if len(rec) != len(jsb):
+            raise BrakeModelError(f"the brake record has {len(rec)} rows for {len(jsb)} steps")
+        hist = pd.DataFrame({"time_s": np.arange(len(jsb)) * dt, "position_m": jsb["position_m"],
+                             "ground_speed_mps": rec["ground_speed_mps"], "cas_kt": jsb["cas_kt"] / KT})
+        vgs = hist["ground_speed_mps"].to_numpy()
+        hist["decel_mps2"] = np.concatenate([[0.0], (vgs[:-1] - vgs[1:]) / dt])
+        thr = jsb[["thrust_0_n", "thrust_1_n"]] * LBF
+        hist["thrust_n"] = thr.sum(axis=1)
+        hist[["thrust_0_n", "thrust_1_n"]] = thr
+        # JSBSim's wind-axis aerodynamic forces are [drag, side, lift], positive as named
+        hist["drag_n"] = jsb["drag_n"] * LBF
+        hist["lift_n"] = jsb["lift_n"] * LBF
+        hist["spoiler_pos"] = jsb["spoiler_pos"]
+        hist["normal_load_nose_n"] = -jsb["normal_load_nose_n"] * LBF
+        for k in gear_columns[2:6]:
+            hist[k] = rec[k]
+        hist["pressure_cmd_psi"] = rec["pressure_cmd_pa"] / PSI
+        hist["lateral_offset_m"] = jsb["lateral_offset_m"]
+        # grouped wheels: every wheel of a gear has its group's record
+        for side, g in zip(("left", "right"), gears):
+            for j in range(g.n):
+                for k in WHEEL_COLUMNS:
+                    hist[k.format(f"{side}{j}")] = rec[k.format(f"{side}{j % rows_per_gear}")]
         for w_id in wheel_ids:
             hist[f"pressure_{w_id}_psi"] /= PSI
             hist[f"brake_temp_{w_id}_c"] -= ZERO_C
+        max_gs = float(hist["ground_speed_mps"].max())
         summary = self._summary(gears, hist, e, ke0, books0, t, t_brakes, x_brakes, max_gs, wall, n_steps,
                                 n_h, n_mass, n_vg, n_sigma, t_fail)
-        summary["max_lateral_deviation_m"] = max_lat
+        summary["max_lateral_deviation_m"] = float(hist["lateral_offset_m"].abs().max())
         summary["hold_max_ground_speed_kt"] = hold_max
         summary["final_ground_speed_kt"] = v_final / KT
         return RtoResult(summary, hist)

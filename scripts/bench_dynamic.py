@@ -27,9 +27,12 @@ def main() -> None:
               f"(target 200x: {'OK' if sim / best >= 200 else 'NOT MET'}); {r.summary['rhs_evaluations']} RHS, "
               f"{r.summary['segments']} segments")
     dt = 1 / 120
+    load = 0.91 * 68_000 * G0 / 2
+    t0 = time.perf_counter()
+    GearBrakes(ac, dt, 80.0).step(80.0, load, 2.0e7)      # compiles the kernel, or loads it from the cache
+    print(f"co-simulation kernel compile/cache load: {time.perf_counter() - t0:.2f} s (once per process)")
     g = GearBrakes(ac, dt, 80.0)
     n = 20_000
-    load = 0.91 * 68_000 * G0 / 2
     t0 = time.perf_counter()
     v = 80.0
     for _ in range(n):

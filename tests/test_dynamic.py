@@ -191,3 +191,29 @@ def test_cosim_matches_the_ode_model(b737):
     assert x == pytest.approx(ode["stop_distance_m"], rel=0.03)
     assert e_brake == pytest.approx(ode["energy_brakes_j"], rel=0.05)
     assert max(ws.T for g in gears for ws in g.wheels) - ZERO_C == pytest.approx(ode["peak_temp_c"], abs=30)
+
+
+def test_cosim_kernel_compiled_and_interpreted_agree(b737, tmp_path):
+    """The numba-compiled gear kernel and the same source run as Python give the same numbers."""
+    import os
+    import subprocess
+    import sys
+    code = (
+        "import numpy as np, sys\n"
+        "from brake_model.params import load_aircraft\n"
+        "from brake_model.cosim import GearBrakes\n"
+        "ac = load_aircraft('B737-400'); g = GearBrakes(ac, 1/120, 80.0); v = 80.0\n"
+        "out = []\n"
+        "for k in range(1500):\n"
+        "    f = g.step(v, 3.0e5, 2.0e7 * min(k / 60, 1.0)); v = max(v - 2 * f / 68000 / 120, 0.0)\n"
+        "    out.append((f, g.wheels[0].slip, g.wheels[0].T, g.wheels[0].p))\n"
+        "np.save(sys.argv[1], np.array(out))\n")
+    results = []
+    for jit in ("0", "1"):
+        f = tmp_path / f"run{jit}.npy"
+        env = dict(os.environ, NUMBA_DISABLE_JIT=jit)
+        subprocess.run([sys.executable, "-c", code, str(f)], check=True, env=env)
+        results.append(np.load(f))
+    assert results[0].shape == (1500, 4)
+    assert results[0][:, 0].max() > 1e5                       # it braked
+    assert np.allclose(results[0], results[1], rtol=1e-9, atol=1e-6)

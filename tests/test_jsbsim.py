@@ -30,6 +30,12 @@ def test_default_rto_stops(rto):
     assert 300 < s["braking_distance_m"] < 1200
     assert len(s["brake_energy_per_brake_j"]) == 4 and min(s["brake_energy_per_brake_j"]) > 1e7
     assert s["peak_brake_temp_c"] > 300
+    # the history's units: CAS in knots agrees with the ground speed at sea level in still air
+    assert 150.0 <= s["brakes_on_speed_kias"] < 152.0
+    fast = h["ground_speed_mps"] > 30 * KT
+    assert np.allclose(h["cas_kt"][fast], h["ground_speed_mps"][fast] / KT, rtol=0.03)
+    assert np.allclose(np.diff(h["time_s"]), 1 / 120)
+    assert h["pressure_cmd_psi"].max() == pytest.approx(3000.0, rel=1e-6)
 
 
 def test_held_by_the_brakes_after_the_stop(rto):

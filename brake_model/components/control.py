@@ -13,6 +13,8 @@ from typing import Callable
 
 import numpy as np
 
+# one implementation of the sampled decision, shared with the co-simulation kernel
+from .._cosim_kernel import APPLY, DEEP_SKID, RELEASE, antiskid_decision
 from ..friction import fade_mu
 from .base import Component, StateVar
 from .brake import Actuator, FrictionPair
@@ -82,29 +84,6 @@ class AutobrakeDemand:
         return self.ab.p_cmd[self.i]
 
 
-DEEP_SKID = 0.5   #: slip above which a release dumps all the pressure [-]
-
-
-def antiskid_decision(mode: str, slip: float, p_now: float, s_hi: float, s_lo: float, release_factor: float,
-                      dumped: bool) -> tuple[str, float | None, bool]:
-    """One sampled anti-skid decision (shared by the ODE model and the co-simulation).
-
-    Returns (new mode, new pressure-limit level or None for no change, dumped). In APPLY a slip
-    above s_hi releases to release_factor * p_now (to 0 in a deep skid); in RELEASE a slip
-    below s_lo reapplies (the caller ramps the limit up); a skid deepening past DEEP_SKID
-    during a release dumps the pressure.
-    """
-    if mode == "APPLY" and slip > s_hi:
-        deep = slip > DEEP_SKID
-        return "RELEASE", (0.0 if deep else release_factor * p_now), deep
-    if mode == "RELEASE":
-        if slip < s_lo:
-            return "APPLY", None, False
-        if slip > DEEP_SKID and not dumped:
-            return "RELEASE", 0.0, True
-    return mode, None, dumped
-
-
 class AntiSkid:
     """Sampled anti-skid of one wheel (threshold logic with hysteresis, as in Mark II-type systems).
 
@@ -126,7 +105,7 @@ class AntiSkid:
         self.s_hi, self.s_lo = target_slip + band, target_slip - band
         self.Ts, self.release_factor, self.reapply_rate = sample_time, release_factor, reapply_rate
         self.min_speed, self.v_eps = min_speed, v_eps
-        self.mode = "APPLY"
+        self.mode = APPLY
         self.pending: float = math.inf
         self.DEEP_SKID = DEEP_SKID
         self.dumped = False
@@ -142,8 +121,8 @@ class AntiSkid:
         of the current mode, and the speed below which the anti-skid stops modulating)."""
         if not self.active:
             return []
-        thresholds = [(self.s_hi, 1.0)] if self.mode == "APPLY" else [(self.s_lo, -1.0)]
-        if self.mode == "RELEASE" and not self.dumped:
+        thresholds = [(self.s_hi, 1.0)] if self.mode == APPLY else [(self.s_lo, -1.0)]
+        if self.mode == RELEASE and not self.dumped:
             thresholds.append((self.DEEP_SKID, 1.0))
         out = []
         for thr, direction in thresholds:
@@ -172,7 +151,7 @@ class AntiSkid:
         if y[self.motion.offset + 1] < self.min_speed:
             return True
         s = self.slip_of(y)
-        return (self.mode == "APPLY" and s > self.s_hi) or (self.mode == "RELEASE" and (
+        return (self.mode == APPLY and s > self.s_hi) or (self.mode == RELEASE and (
             s < self.s_lo or (s > self.DEEP_SKID and not self.dumped)))
 
     def schedule_check(self, t: float) -> None:
@@ -188,16 +167,16 @@ class AntiSkid:
         if v < self.min_speed:
             # below its minimum speed the anti-skid stops modulating: the pilot's pressure acts
             lim.set(t, self.actuator.pmax)
-            self.mode, self.active = "APPLY", False
+            self.mode, self.active = APPLY, False
             return
         s = self.slip_of(y)
         old = self.mode
         self.mode, level, self.dumped = antiskid_decision(self.mode, s, self.actuator.p, self.s_hi, self.s_lo,
                                                           self.release_factor, self.dumped)
-        if level is not None:
+        if level >= 0.0:
             lim.set(t, level)
-            self.cycles += old == "APPLY"
-        elif old == "RELEASE" and self.mode == "APPLY":
+            self.cycles += old == APPLY
+        elif old == RELEASE and self.mode == APPLY:
             lim.set(t, max(lim(t), 0.0), self.reapply_rate)
 
     def next_time(self) -> float:
