@@ -53,10 +53,10 @@ def antiskid_decision(mode: int, slip: float, p_now: float, s_hi: float, s_lo: f
 
 
 @njit
-def tire_mu(P: np.ndarray, s: float, v: float) -> tuple[float, float]:
-    """Burckhardt mu(s, v) (A1, A4) and d(mu)/ds at slip s >= 0 and speed v [m/s]."""
+def tire_mu(P: np.ndarray, s: float, scale: float) -> tuple[float, float]:
+    """Burckhardt mu(s, v) (A1, A4) and d(mu)/ds at slip s >= 0; ``scale`` is the speed factor
+    peak_mu exp(-C4 v), the same for every wheel in a step."""
     e = math.exp(-P[P_C2] * s)
-    scale = P[P_PEAK] * math.exp(-P[P_C4] * v)
     return scale * (P[P_C1] * (1.0 - e) - P[P_C3] * s), scale * (P[P_C1] * P[P_C2] * e - P[P_C3])
 
 
@@ -86,6 +86,7 @@ def gear_step(W: np.ndarray, P: np.ndarray, G: np.ndarray, v: float, normal_load
     G[G_K] = k + 1
     v_eps = P[P_VEPS]
     v_ref = v if v > v_eps else v_eps
+    scale = P[P_PEAK] * math.exp(-P[P_C4] * v)
     pmax = P[P_PMAX]
     C, hA = P[P_C], P[P_HA]
     total = 0.0
@@ -117,7 +118,7 @@ def gear_step(W: np.ndarray, P: np.ndarray, G: np.ndarray, v: float, normal_load
         mu_lock = 0.0
         g0 = -1.0
         if tau >= I * w0 / dt:
-            mu_lock = tire_mu(P, s_lock, v)[0]
+            mu_lock = tire_mu(P, s_lock, scale)[0]
             g0 = -I * w0 / dt - mu_lock * N * R + tau
         if g0 >= 0.0:
             w1, s, mu_t = 0.0, s_lock, mu_lock
@@ -130,7 +131,7 @@ def gear_step(W: np.ndarray, P: np.ndarray, G: np.ndarray, v: float, normal_load
                 s = (v - R * w1) / v_ref
                 s = 1.0 if s > 1.0 else s
                 sa = s if s >= 0.0 else -s
-                mu_t, dmu = tire_mu(P, sa, v)
+                mu_t, dmu = tire_mu(P, sa, scale)
                 if s < 0.0:
                     mu_t = -mu_t
                 g = I * (w1 - w0) / dt - mu_t * N * R + tau
@@ -148,7 +149,7 @@ def gear_step(W: np.ndarray, P: np.ndarray, G: np.ndarray, v: float, normal_load
                 w1 = w_new
             s = (v - R * w1) / v_ref
             s = 1.0 if s > 1.0 else s
-            mu_t = tire_mu(P, abs(s), v)[0]
+            mu_t = tire_mu(P, abs(s), scale)[0]
             mu_t = mu_t if s >= 0.0 else -mu_t
         W[r, W_W] = w1
         W[r, W_SLIP] = s

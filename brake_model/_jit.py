@@ -21,4 +21,6 @@ def njit(fn: Callable[..., Any]) -> Callable[..., Any]:
     """Compile ``fn`` in nopython mode (cached on disk) when numba is available."""
     if _numba is None:
         return fn
-    return _numba.njit(cache=True, nogil=True)(fn)
+    # error_model="numpy": a division by zero gives inf/nan as in numpy instead of a Python
+    # exception check on every division (the kernels guard their divisors themselves)
+    return _numba.njit(cache=True, nogil=True, error_model="numpy")(fn)

@@ -3,9 +3,9 @@ airplane for the same number of steps with no Python model. Targets: at most 1.5
 bare, and at least 500x faster than real time. Both figures are measured in this one run.
 
 "Bare" replays the coupled run's events on the same airplane (takeoff thrust, the engine cut at
-the same step, throttles, spoilers and the energy books from the same steps) with no brake model:
-the difference is what the Python side (the brake kernel, the property traffic, the history)
-costs. Two more baselines are printed for context: the same airplane with takeoff thrust only,
+the same step, throttles, spoilers, and from brakes-on the energy books and JSBSim's own brakes
+in place of ours) with no Python model: the difference is what the Python side (the brake
+kernel, the property traffic, the history) costs. Two more baselines are printed for context: the same airplane with takeoff thrust only,
 and the airplane without our two JSBSim systems (the pilot's centreline PD and the energy-book
 sums, which JSBSim's FCS evaluates) — JSBSim's physics alone.
 """
@@ -26,7 +26,8 @@ from brake_model.units import KT
 
 def bare(ac, mass: float, steps: int, systems: bool = True, events: dict[str, int] | None = None) -> float:
     """Wall time of ``steps`` JSBSim steps with no Python model; ``events``: step numbers of the
-    engine cut ("fail"), throttles to idle ("idle"), spoilers ("spoilers") and books ("books")."""
+    engine cut ("fail"), throttles to idle ("idle"), spoilers ("spoilers") and brakes with the
+    energy books ("brakes")."""
     work = tempfile.mkdtemp()
     ev = events or {}
     try:
@@ -62,8 +63,13 @@ def bare(ac, mass: float, steps: int, systems: bool = True, events: dict[str, in
                 fdm["fcs/throttle-cmd-norm[1]"] = 0.0
             elif what == "spoilers":
                 fdm["fcs/spoiler-cmd-norm"] = 1.0
-            elif what == "books" and systems:
-                fdm["bm/books-on"] = 1.0
+            elif what == "brakes":
+                # JSBSim's own brakes stand in for ours, so that the airplane slows down as in the
+                # coupled run (JSBSim's cost per step depends a little on the state)
+                fdm["fcs/left-brake-cmd-norm"] = 1.0
+                fdm["fcs/right-brake-cmd-norm"] = 1.0
+                if systems:
+                    fdm["bm/books-on"] = 1.0
         return time.perf_counter() - t0
     finally:
         shutil.rmtree(work, ignore_errors=True)
@@ -81,7 +87,7 @@ def main() -> None:
         k_fail = round(s["engine_failure_time_s"] * HZ)
         k_v1 = int((h["cas_kt"] >= cond.v1 / KT).to_numpy().argmax())
         events = dict(fail=k_fail, idle=k_v1 + round(cond.delay_throttle * HZ),
-                      spoilers=k_v1 + round(cond.delay_spoilers * HZ), books=k_v1 + round(cond.delay_brakes * HZ))
+                      spoilers=k_v1 + round(cond.delay_spoilers * HZ), brakes=k_v1 + round(cond.delay_brakes * HZ))
         best_c = min(best_c, s["wall_time_s"])
         best_r = min(best_r, bare(ac, cond.mass, steps, events=events))
         best_b = min(best_b, bare(ac, cond.mass, steps))
