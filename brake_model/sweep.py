@@ -215,6 +215,13 @@ def run_case(model: str, aircraft: str, inputs: dict[str, Any], outputs: tuple[s
     return row
 
 
+def run_cases(model: str, aircraft: str, batch: list[tuple[int, dict[str, Any]]],
+              outputs: tuple[str, ...]) -> list[tuple[int, dict[str, Any]]]:
+    """Run a batch of (case_id, inputs) on one worker: one Dask task for several cases, so that
+    the scheduler's cost per task is shared when cases take a tenth of a second."""
+    return [(i, run_case(model, aircraft, x, outputs)) for i, x in batch]
+
+
 def _aircraft(spec: str):
     from .params import load_aircraft
     return load_aircraft(spec)
@@ -322,6 +329,7 @@ def _run_jsbsim_vmbe(aircraft: str, x: dict[str, Any]) -> dict[str, Any]:
             "limited_by": "brake energy" if converged else f"none below {V1_SEARCH_CAP / KT:.0f} KCAS"}
 
 
+MAX_BATCH = 16          #: most cases in one Dask task
 V1_SEARCH_CAP = 105.0   #: highest V1 tried [m/s CAS] (204 KCAS): above it the airplane would be flying
 
 
@@ -399,24 +407,30 @@ def run_sweep(cfg: SweepConfig, out: Path, workers: int = 2, scheduler: str | No
             except ImportError:
                 bar = None
         try:
-            futures = {client.submit(run_case, cfg.model, cfg.aircraft, cfg.cases.loc[i].to_dict(), cfg.outputs,
-                                     key=f"case-{cfg.digest}-{i}", pure=False, retries=3): i for i in todo}
+            # batches of about 1/20 of a worker's share: few tasks for the scheduler, short tails
+            n_workers = max(len(client.nthreads()), 1)
+            size = max(1, min(MAX_BATCH, len(todo) // (20 * n_workers)))
+            batches = [todo[k:k + size] for k in range(0, len(todo), size)]
+            futures = {client.submit(run_cases, cfg.model, cfg.aircraft,
+                                     [(int(i), cfg.cases.loc[i].to_dict()) for i in b], cfg.outputs,
+                                     key=f"cases-{cfg.digest}-{b[0]}-{b[-1]}", pure=False, retries=3): b
+                       for b in batches}
             buffer: list[dict[str, Any]] = []
             seen: set[int] = set()
             last = time.perf_counter()
-            for fut, res in as_completed(futures, with_results=True):
-                i = futures[fut]
-                if i in seen:
-                    continue
-                seen.add(i)
-                row = {"case_id": int(i), **cfg.cases.loc[i].to_dict(), **res}
-                buffer.append(row)
-                ran += 1
-                failed += res["status"] != "ok"
-                if bar is not None:
-                    bar.update(1)
-                if on_result is not None:
-                    on_result(ran, client)
+            for fut, results in as_completed(futures, with_results=True):
+                for i, res in results:
+                    if i in seen:      # a retried batch (its worker died) returns rows already kept
+                        continue
+                    seen.add(i)
+                    row = {"case_id": int(i), **cfg.cases.loc[i].to_dict(), **res}
+                    buffer.append(row)
+                    ran += 1
+                    failed += res["status"] != "ok"
+                    if bar is not None:
+                        bar.update(1)
+                    if on_result is not None:
+                        on_result(ran, client)
                 if len(buffer) >= flush_every or time.perf_counter() - last > 2.0:
                     _write_part(out, buffer)
                     buffer, last = [], time.perf_counter()
