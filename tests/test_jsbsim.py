@@ -52,6 +52,11 @@ def test_wet_runway_stops_longer(b737, rto):
 def test_energy_balance_within_one_percent(rto):
     # brake heat + tire slip + bearings + drag + rolling - thrust work = energy change of the airplane
     assert rto.summary["energy_balance_rel_error"] < 0.01
+    # the books use JSBSim's own quadrature (Adams-Bashforth 2 on the velocity), so they close far
+    # tighter than the 1 % asked for; a books error would show here first
+    assert rto.summary["energy_balance_rel_error"] < 1e-3
+    s = rto.summary
+    assert s["energy_drag_j"] > 0 and s["energy_rolling_j"] > 0 and s["work_thrust_j"] > 0
 
 
 def test_pilot_keeps_the_centreline(rto):
