@@ -14,7 +14,15 @@ LOCAL-frame external force carries the runway slope.
 
 Braking force: JSBSim's own brake command stays at 0; each step the gear's
 ``rolling_friction_coeff`` is set to mu_roll + F_brake / N, so that JSBSim applies F_brake at the
-contact patch inside its friction model (../shared/notes/jsbsim-facts.md).
+contact patch inside its friction model (../shared/notes/jsbsim-facts.md). Both main gears are
+advanced by one compiled call (:func:`brake_model._cosim_kernel.two_gears_step`), which also
+records their state for the history.
+
+Two systems of ours run inside JSBSim's FCS (:func:`_add_systems`): the pilot who holds the
+centreline, and the energy books (the work of each force group per step, with JSBSim's own
+Adams-Bashforth 2 quadrature of the velocity). Keeping them in C++ is what lets the coupled loop
+run within 1.5x of bare JSBSim: the Python side of a step is a few property reads and writes, one
+kernel call and one history tuple.
 """
 from __future__ import annotations
 
