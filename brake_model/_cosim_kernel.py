@@ -25,8 +25,8 @@ DEEP_SKID = 0.5   #: slip above which a release dumps all the pressure [-]
  W_EBRAKE, W_ESLIP, W_EBEAR, W_ECOOL, NW) = range(15)
 # parameters
 (P_DT, P_R, P_I, P_TAUF, P_KTAU, P_MU0, P_TSTAR, P_XI, P_PMAX, P_LAG, P_DPMAX, P_VEPS, P_C1, P_C2, P_C3,
- P_PEAK, P_C4, P_C, P_HA, P_TINF, P_AS, P_SHI, P_SLO, P_RF, P_RR, P_VMIN, P_SAMPLE, P_NWHEELS, P_COUNT,
- NP) = range(30)
+ P_PEAK, P_C4, P_C, P_HA, P_AS, P_SHI, P_SLO, P_RF, P_RR, P_VMIN, P_SAMPLE, P_NWHEELS, P_COUNT,
+ NP) = range(29)
 # gear-level state
 G_K, G_POS, G_ND, G_RING = 0, 1, 2, 3
 

@@ -87,7 +87,7 @@ class GearBrakes:
         P[K.P_DT] = self.dt
         P[K.P_C] = self.C = hs.heat_capacity(wear) / n_brakes
         P[K.P_HA] = self.hA = check("alpha", alpha, "W/(m^2 K)", lo=0.0) * hs.area(wear) / n_brakes
-        P[K.P_TINF] = self.Tinf = check("ambient", ambient, "K", lo=0.0, lo_open=True)
+        self.Tinf = check("ambient", ambient, "K", lo=0.0, lo_open=True)
         t0 = check("initial_temp", initial_temp, "K", lo=0.0, lo_open=True)
         curve = fit_burckhardt(ti.peak_slip, ti.sliding_ratio)
         P[K.P_C1], P[K.P_C2], P[K.P_C3] = curve.c1, curve.c2, curve.c3
@@ -130,11 +130,13 @@ class GearBrakes:
 
     @staticmethod
     def bank(gears: list["GearBrakes"], host: dict[str, float], record_rows: int = 0) -> np.ndarray:
-        """Stack gears with the same parameters into one flat array for a kernel that advances
-        them all in one call (:func:`brake_model._cosim_kernel.two_gears_step`); each gear's
+        """Stack the two main gears (same parameters) into one flat array for the kernel that advances
+        both in one call (:func:`brake_model._cosim_kernel.two_gears_step`); each gear's
         state becomes a view of its part. ``host``: the E entries (``mu_roll`` of each gear's
         contact, ``ambient`` [K], ``lbf`` the host's force unit [N]); room is made for
         ``record_rows`` rows of the kernel's record (see :meth:`record`)."""
+        if len(gears) != 2:
+            raise ValueError("a bank holds the two main gears of a host (two_gears_step)")
         P = gears[0].P
         if any(not np.array_equal(g.P, P) or g.W.shape != gears[0].W.shape or g.G.shape != gears[0].G.shape
                for g in gears):
