@@ -247,12 +247,9 @@ def two_gears_step(S: np.ndarray, v: float, z_left: float, z_right: float) -> tu
         j += 6
         for g in range(2):
             for r in range(rows):
-                S[j] = W[g, r, W_SLIP]
-                S[j + 1] = W[g, r, W_W]
-                S[j + 2] = W[g, r, W_P]
-                S[j + 3] = W[g, r, W_MUB]
-                S[j + 4] = W[g, r, W_T]
-                j += 5
+                for col in REC_WHEEL:
+                    S[j] = W[g, r, col]
+                    j += 1
     E[E_WORK] += (f_l + f_r) * v * P[P_DT]
     return (E[E_MU_ROLL] + (f_l / nl_l if nl_l > 1.0 else 0.0),
             E[E_MU_ROLL + 1] + (f_r / nl_r if nl_r > 1.0 else 0.0))
