@@ -192,7 +192,8 @@ def _stop_dynamic(args: argparse.Namespace, ac: Any, slope: float) -> None:
     cfg = DynamicConfig(braking=args.braking, decel=args.decel_mps2, anti_skid=args.anti_skid, surface=args.surface,
                         thermal=args.thermal, wear=args.wear, initial_temp=_temp_k("--initial-temp-c", args.initial_temp_c),
                         ambient=_temp_k("--ambient-temp-c", args.ambient_temp_c), alpha=args.h_w_m2k, slope=slope,
-                        cooling=args.cooling, wheels="individual" if args.per_wheel else "grouped")
+                        cooling=args.cooling, wheels="individual" if args.per_wheel else "grouped",
+                        solver=args.solver)
     res = run_stop(ac, _mass(args), _speed_arg(args), cfg)
     summary = dict(res.summary)
     _write_history(args, res.history, summary)
@@ -209,7 +210,7 @@ def _stop_dynamic(args: argparse.Namespace, ac: Any, slope: float) -> None:
         ("energy_balance_rel_error", "energy balance error", "-", ".1e"), ("wall_time_s", "solver wall time", "s", ".3f"),
     ]
     _emit(summary, rows, args.json, f"Dynamic stop ({args.braking}, anti-skid {'on' if args.anti_skid else 'off'}, "
-          f"{args.surface}, {args.thermal} heat stack), {ac.display_name}")
+          f"{args.surface}, {args.thermal} heat stack, {args.solver} solver), {ac.display_name}")
 
 
 # ----------------------------------------------------------------------------- rto
@@ -477,6 +478,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--cooling", choices=("constant", "correlation"), default="constant",
                    help="constant combined coefficient --h-w-m2k, or the disc correlation (C7) plus radiation")
     s.add_argument("--per-wheel", action="store_true", help="integrate every wheel (default: identical wheels grouped)")
+    s.add_argument("--solver", choices=("compiled", "solve_ivp"), default="compiled",
+                   help="dynamic model: compiled kernel under LSODA (default), or the components under solve_ivp")
     s.set_defaults(func=cmd_stop)
 
     c = sub.add_parser("cooling", help="brake cooling time, Eq (C12)")

@@ -17,9 +17,10 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+from scipy.integrate import ode as scipy_ode
 from scipy.integrate import solve_ivp
 
-from . import atmosphere
+from . import _stop_kernel, atmosphere
 from ._checks import check, check_choice
 from .components.base import System, connect
 from .components.brake import Actuator, CommandSchedule, FrictionPair
@@ -29,7 +30,7 @@ from .components.thermal import ConductionHeatStack, Convection, LumpedHeatStack
 from .components.wheel import BurckhardtTire, RigidTire, Wheel
 from .errors import ParameterError, SolverError
 from .params import AircraftParameters
-from .thermal import disc_convection_coefficient
+from ._stop_kernel import convection_alpha, correlation_coefficients
 from .tire import fit_burckhardt
 from .units import FT, KT, PSI, ZERO_C
 
@@ -46,6 +47,12 @@ class DynamicConfig:
               paper) or "correlation" (disc correlation C7 with speed, plus radiation)
     tire : "burckhardt" (slip) or "rigid" (no slip, the analytic limit)
     actuator : "dynamic" (dead time, lag, rate limit) or "ideal"
+    solver : "compiled": the flattened System (:mod:`brake_model._stop_kernel`) integrated by
+             scipy's LSODA (``scipy.integrate.ode``) from one command breakpoint to the next,
+             the anti-skid deciding at every sample instant, history every ``output_interval``;
+             "solve_ivp": ``System.rhs`` under ``solve_ivp`` (``method``) with slip-crossing
+             events, history at every solver step. Both give the same stop to within the
+             anti-skid's sampling (tests/test_dynamic.py); "compiled" is about 10x faster.
     thrust : "engine-failure" ((n_e - 1) engines at idle, Eq 9), "all-idle" or "none"
     """
 
@@ -79,7 +86,9 @@ class DynamicConfig:
     t_max: float = 120.0
     stop_speed: float = 0.5 * KT
     rtol: float = 1e-6
-    method: str = "LSODA"
+    solver: str = "compiled"              #: "compiled" (kernel + LSODA, sampled) or "solve_ivp" (events)
+    method: str = "LSODA"                 #: solve_ivp's method (the compiled solver is LSODA)
+    output_interval: float = 1e-3         #: history spacing of the compiled solver [s]
 
     def validated(self) -> "DynamicConfig":
         check_choice("braking", self.braking, ("max-manual", "autobrake"))
@@ -89,6 +98,8 @@ class DynamicConfig:
         check_choice("actuator", self.actuator, ("dynamic", "ideal"))
         check_choice("thrust", self.thrust, ("engine-failure", "all-idle", "none"))
         check_choice("method", self.method, ("BDF", "Radau", "LSODA"))
+        check_choice("solver", self.solver, ("compiled", "solve_ivp"))
+        check("output_interval", self.output_interval, "s", lo=1e-5, hi=0.1)
         check_choice("wheels", self.wheels, ("grouped", "individual"))
         check("pedal_time", self.pedal_time, "s", lo=0.0, hi=5.0)
         check("decel", self.decel, "m/s^2", lo=0.0, hi=15.0, lo_open=True)
@@ -123,6 +134,8 @@ class StopModel:
     autobrake: Autobrake | None = None
     spoiler_time: float = 0.0
     sigma: float = 1.0
+    thrust_n: float = 0.0                           #: residual thrust, Eq (9) [N]
+    correlation: tuple[float, float, float, float] | None = None   #: (a_lam, a_turb, v_crit, floor) of C7
 
 
 def build_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicConfig | None = None) -> StopModel:
@@ -148,6 +161,9 @@ def build_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicCo
     inertia = wh.inertia if cfg.wheel_inertia is None else cfg.wheel_inertia
     curve = fit_burckhardt(ti.peak_slip, ti.sliding_ratio)
     n_brakes = a.braked_wheels
+    # disc correlation C7 with a still-air floor of 5 W/(m^2 K) (natural convection)
+    correlation = (*correlation_coefficients(2.0 * hs.disc_radius, rho), 5.0) if cfg.cooling == "correlation" \
+        else None
     # In the point-mass plant every braked wheel sees the same speed and load, so identical
     # wheels evolve identically: "grouped" integrates one wheel and counts it n times (exact).
     n, count = (1, n_brakes) if cfg.wheels == "grouped" else (n_brakes, 1)
@@ -177,10 +193,8 @@ def build_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicCo
             ports = [stack.heat, fric.heat, conv.heat]
             cool = [conv]
         else:
-            diameter = 2.0 * hs.disc_radius
             conv = Convection(f"convection{i}", area, cfg.ambient,
-                              lambda v, d=diameter: float(disc_convection_coefficient(abs(v), d, rho)) + 5.0,
-                              speed_source=motion)
+                              lambda v, c=correlation: convection_alpha(v, *c), speed_source=motion)
             rad = Radiation(f"radiation{i}", area, hs.emissivity or 0.0, cfg.ambient)
             ports = [stack.heat, fric.heat, conv.heat, rad.heat]
             cool = [conv, rad]
@@ -225,7 +239,8 @@ def build_stop(ac: AircraftParameters, mass: float, v0: float, config: DynamicCo
             actuator.demand = sched
     system = System([motion, *comps, loads, books])
     model = StopModel(ac, cfg, m, v0, system, motion, loads, wheels, tires, brakes, acts, stacks, books,
-                      autobrake=autobrake, spoiler_time=spoiler_time, sigma=sigma)
+                      autobrake=autobrake, spoiler_time=spoiler_time, sigma=sigma, thrust_n=thrust_n,
+                      correlation=correlation)
     if cfg.anti_skid and cfg.tire == "burckhardt":
         ask = ac.anti_skid
         assert ask is not None
@@ -267,14 +282,8 @@ class _SegmentTooExpensive(Exception):
     pass
 
 
-def simulate_stop(model: StopModel) -> StopResult:
-    """Integrate a stop to standstill (ground speed below ``config.stop_speed``)."""
-    cfg, sysm = model.config, model.system
-    y = sysm.y0()
-    t = 0.0
-    iv = sysm.index["airplane.v"]
-    ts_all, ys_all = [np.array([0.0])], [y[:, None]]
-    sparsity = _sparsity(sysm, 0.0, y) if cfg.method in ("BDF", "Radau") else None
+def _atol(sysm: System) -> np.ndarray:
+    """Absolute tolerances by state kind (SI): 1e-6 except the large-valued states."""
     atol = np.full(sysm.n, 1e-6)
     for name, i in sysm.index.items():
         if name.startswith("energy."):
@@ -283,6 +292,27 @@ def simulate_stop(model: StopModel) -> StopResult:
             atol[i] = 10.0            # Pa
         elif name.endswith("integral"):
             atol[i] = 10.0
+    return atol
+
+
+def simulate_stop(model: StopModel) -> StopResult:
+    """Integrate a stop to standstill (ground speed below ``config.stop_speed``) with the
+    configured solver (see :class:`DynamicConfig`)."""
+    if model.config.solver == "compiled":
+        return _simulate_compiled(model)
+    return _simulate_solve_ivp(model)
+
+
+def _simulate_solve_ivp(model: StopModel) -> StopResult:
+    """``System.rhs`` under ``solve_ivp``: segments end at command breakpoints and at the slip
+    crossings of the anti-skid thresholds; the anti-skid decides at the next sample instant."""
+    cfg, sysm = model.config, model.system
+    y = sysm.y0()
+    t = 0.0
+    iv = sysm.index["airplane.v"]
+    ts_all, ys_all = [np.array([0.0])], [y[:, None]]
+    sparsity = _sparsity(sysm, 0.0, y) if cfg.method in ("BDF", "Radau") else None
+    atol = _atol(sysm)
 
     def stop_event(tt: float, yy: np.ndarray) -> float:
         return yy[iv] - cfg.stop_speed
@@ -363,19 +393,188 @@ def simulate_stop(model: StopModel) -> StopResult:
     Y = np.concatenate(ys_all, axis=1)
     hist = _history(model, T, Y)
     summary = _summary(model, T, Y, hist)
-    summary.update(wall_time_s=wall, rhs_evaluations=sysm.n_rhs, segments=n_seg,
+    summary.update(wall_time_s=wall, rhs_evaluations=sysm.n_rhs, segments=n_seg, solver="solve_ivp",
                    anti_skid_cycles=[a.cycles for a in model.antiskids])
     return StopResult(hist, summary, model, T, Y)
+
+
+class _CountedKernel:
+    """The kernel's f and Jacobian as LSODA callbacks, counting the evaluations they cost."""
+
+    def __init__(self, n: int) -> None:
+        self.n_rhs = 0
+        self.n = n
+
+    def f(self, t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray) -> np.ndarray:
+        self.n_rhs += 1
+        return _stop_kernel.rhs(t, y, P, SEG)
+
+    def jac(self, t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray) -> np.ndarray:
+        self.n_rhs += self.n + 1
+        return _stop_kernel.jacobian(t, y, P, SEG)
+
+
+def _simulate_compiled(model: StopModel) -> StopResult:
+    """The flattened System (:mod:`brake_model._stop_kernel`) under scipy's LSODA.
+
+    One LSODA integration runs from a command breakpoint (a dead time ending, the spoilers
+    fully out) to the next, so nothing in the right-hand side jumps inside it; it is asked for
+    the state at every history point and every anti-skid sample instant without restarting
+    (LSODA interpolates inside its steps). Each anti-skid decides at each of its sample
+    instants, from the state there; a decision that changes the command makes a breakpoint one
+    dead time later. The standstill is found on the cubic Hermite interpolant of the last
+    interval.
+    """
+    cfg, sysm = model.config, model.system
+    P = _stop_kernel.pack(model)
+    n = sysm.n
+    iv = sysm.index["airplane.v"]
+    atol = _atol(sysm)
+    cb = _CountedKernel(n)
+    Ts = min((a.Ts for a in model.antiskids), default=math.inf)
+    dt_out = cfg.output_interval
+    segs: list[np.ndarray] = []
+    T_out, Y_out, S_out = [0.0], [sysm.y0()], [0]
+    ode = scipy_ode(cb.f, cb.jac).set_integrator("lsoda", rtol=cfg.rtol, atol=atol, nsteps=200_000)
+
+    def restart(t: float, y: np.ndarray) -> np.ndarray:
+        SEG = _stop_kernel.segment_pieces(model, t)
+        segs.append(SEG)
+        ode.set_initial_value(y, t).set_f_params(P, SEG).set_jac_params(P, SEG)
+        return SEG
+
+    def next_break(after: float) -> float:
+        """The first command breakpoint later than ``after`` (spoilers fully out, a piece of a
+        command schedule starting after its dead time)."""
+        tb = model.spoiler_time if model.spoiler_time > after else math.inf
+        for act in model.actuators:
+            tb = min(tb, act.next_breakpoint(after))
+        return tb
+
+    eps = 1e-9                  # instants closer than this are one instant
+    _stop_kernel.warm_up()      # numba compiles or loads the kernel once per process, not timed
+    wall0 = time.perf_counter()
+    t, y = 0.0, sysm.y0()
+    SEG = restart(t, y)
+    t_break = next_break(t + eps)
+    k_out, k_samp = 1, 1
+    stopped = False
+    while not stopped:
+        if t >= cfg.t_max - eps:
+            raise SolverError(f"the airplane did not stop within t_max = {cfg.t_max:g} s "
+                              f"(ground speed {y[iv]:.2f} m/s)", t)
+        t_event = min(k_samp * Ts, t_break, cfg.t_max)
+        # history points up to the next event, LSODA continuing through them
+        while True:
+            t_next = k_out * dt_out
+            if t_next >= t_event - eps:
+                t_next = t_event
+            y_next = ode.integrate(t_next).copy()     # LSODA reuses its output array
+            if not ode.successful():
+                raise SolverError(f"LSODA failed (istate {ode.get_return_code()})", t)
+            v_next = y_next[iv]
+            if not math.isfinite(v_next):            # every state is checked at the end
+                raise SolverError("the solution became non-finite", t_next)
+            if v_next < cfg.stop_speed:
+                t_next, y_next = _hermite_crossing(t, y, t_next, y_next, iv, cfg.stop_speed,
+                                                   lambda tt, yy: _stop_kernel.rhs(tt, yy, P, SEG))
+                stopped = True
+            T_out.append(t_next)
+            Y_out.append(y_next)
+            S_out.append(len(segs) - 1)
+            t, y = t_next, y_next
+            while k_out * dt_out <= t + eps:
+                k_out += 1
+            if stopped or t_next == t_event:
+                break
+        if stopped:
+            break
+        # the event: sampled anti-skid decisions, then a restart if a command breakpoint is now
+        if k_samp * Ts <= t + eps:
+            while k_samp * Ts <= t + eps:
+                k_samp += 1
+            out = _stop_kernel.outputs_at(t, y, P, SEG)
+            for i, a in enumerate(model.antiskids):
+                if a.active:
+                    a.actuator.p = float(out[_stop_kernel.NOG + i * _stop_kernel.NOW + _stop_kernel.OW_P])
+                    a.decide(t, y)
+        t_break = next_break(t - eps)
+        if t_break <= t + eps:
+            SEG = restart(t, y)
+            t_break = next_break(t + eps)
+    wall = time.perf_counter() - wall0
+    T = np.array(T_out)
+    Y = np.array(Y_out).T
+    bad = ~np.isfinite(Y).all(axis=0)
+    if bad.any():
+        raise SolverError("the solution became non-finite", float(T[np.argmax(bad)]))
+    outs = _stop_kernel.outputs_along(T, Y, P, np.array(segs), np.array(S_out, dtype=np.int64))
+    hist = _history_from_outputs(model, T, Y, outs)
+    summary = _summary(model, T, Y, hist)
+    summary.update(wall_time_s=wall, rhs_evaluations=cb.n_rhs, segments=len(segs), solver="compiled",
+                   anti_skid_cycles=[a.cycles for a in model.antiskids])
+    return StopResult(hist, summary, model, T, Y)
+
+
+def _hermite_crossing(t0: float, y0: np.ndarray, t1: float, y1: np.ndarray, i: int, level: float,
+                      f: Any) -> tuple[float, np.ndarray]:
+    """Where y[i] falls to ``level`` on the cubic Hermite interpolant of (t0, y0) -> (t1, y1)
+    (slopes from f); returns (t, y(t))."""
+    h = t1 - t0
+    f0, f1 = f(t0, y0) * h, f(t1, y1) * h
+
+    def at(s: float) -> np.ndarray:
+        h00, h10, h01, h11 = 2 * s ** 3 - 3 * s ** 2 + 1, s ** 3 - 2 * s ** 2 + s, -2 * s ** 3 + 3 * s ** 2, s ** 3 - s ** 2
+        return h00 * y0 + h10 * f0 + h01 * y1 + h11 * f1
+
+    lo, hi = 0.0, 1.0                 # y[i] >= level at lo, < level at hi
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if at(mid)[i] >= level:
+            lo = mid
+        else:
+            hi = mid
+    return t0 + hi * h, at(hi)
+
+
+_AIRPLANE_COLUMNS = ("time_s", "position_m", "ground_speed_mps", "ground_speed_kt", "airspeed_mps", "decel_mps2",
+                     "thrust_n", "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_main_n",
+                     "braking_force_n")
+_WHEEL_COLUMNS = ("normal_load_{}_n", "braking_force_{}_n", "slip_{}", "wheel_speed_{}_radps", "pressure_{}_pa",
+                  "pressure_cmd_{}_pa", "brake_mu_{}", "brake_temp_{}_c", "surface_temp_{}_c", "tire_mu_{}")
+
+
+def _finish_history(model: StopModel, rows: Any, Y: np.ndarray) -> pd.DataFrame:
+    """The history table from its rows (``_AIRPLANE_COLUMNS`` then ``_WHEEL_COLUMNS`` per wheel),
+    with the pressures in psi and the energy books appended."""
+    names = list(_AIRPLANE_COLUMNS) + [f.format(i) for i in range(len(model.wheels)) for f in _WHEEL_COLUMNS]
+    df = pd.DataFrame(rows, columns=names)
+    for i in range(len(model.wheels)):
+        df[f"pressure_{i}_psi"] = df[f"pressure_{i}_pa"] / PSI
+    for k, idx in model.system.index.items():
+        if k.startswith("energy."):
+            df[f"energy_{k.split('.')[1]}_j"] = Y[idx]
+    return df
+
+
+def _history_from_outputs(model: StopModel, T: np.ndarray, Y: np.ndarray, outs: np.ndarray) -> pd.DataFrame:
+    """The history from the compiled kernel's outputs at the stored points."""
+    K = _stop_kernel
+    v = Y[model.system.index["airplane.v"]]
+    cols = [T, Y[model.system.index["airplane.x"]], v, v / KT, outs[:, K.O_AIRSPEED], -outs[:, K.O_ACCEL],
+            outs[:, K.O_THRUST], outs[:, K.O_DRAG], outs[:, K.O_LIFT], outs[:, K.O_SPOILER], outs[:, K.O_NNOSE],
+            outs[:, K.O_NMAIN], outs[:, K.O_FBRAKE]]
+    for i in range(len(model.wheels)):
+        o = K.NOG + i * K.NOW
+        cols += [outs[:, o + K.OW_N], outs[:, o + K.OW_F], outs[:, o + K.OW_SLIP], outs[:, o + K.OW_W],
+                 outs[:, o + K.OW_P], outs[:, o + K.OW_PCMD], outs[:, o + K.OW_MUB], outs[:, o + K.OW_TBULK] - ZERO_C,
+                 outs[:, o + K.OW_TSURF] - ZERO_C, outs[:, o + K.OW_MUT]]
+    return _finish_history(model, np.column_stack(cols), Y)
 
 
 def _history(model: StopModel, T: np.ndarray, Y: np.ndarray) -> pd.DataFrame:
     """Re-evaluate every output at the solver's steps (the schedules keep their past)."""
     sysm, L = model.system, model.loads
-    per_wheel = ("normal_load_{}_n", "braking_force_{}_n", "slip_{}", "wheel_speed_{}_radps", "pressure_{}_pa",
-                 "pressure_cmd_{}_pa", "brake_mu_{}", "brake_temp_{}_c", "surface_temp_{}_c", "tire_mu_{}")
-    names = ["time_s", "position_m", "ground_speed_mps", "ground_speed_kt", "airspeed_mps", "decel_mps2", "thrust_n",
-             "drag_n", "lift_n", "spoiler_pos", "normal_load_nose_n", "normal_load_main_n", "braking_force_n"]
-    names += [f.format(i) for i in range(len(model.wheels)) for f in per_wheel]
     rows = []
     parts = list(zip(model.wheels, model.tires, model.brakes, model.actuators, model.stacks))
     for j, tt in enumerate(T):
@@ -388,13 +587,7 @@ def _history(model: StopModel, T: np.ndarray, Y: np.ndarray) -> pd.DataFrame:
             row += [w.contact.N, w.contact.F, 0.0 if w.rigid else tr.slip, w.w, a.p, a.command_at(float(tt)), b.mu,
                     s.bulk_T - ZERO_C, s.surface_T - ZERO_C, w.contact.mu]
         rows.append(row)
-    df = pd.DataFrame(rows, columns=names)
-    for i in range(len(model.wheels)):
-        df[f"pressure_{i}_psi"] = df[f"pressure_{i}_pa"] / PSI
-    for k, idx in model.system.index.items():
-        if k.startswith("energy."):
-            df[f"energy_{k.split('.')[1]}_j"] = Y[idx]
-    return df
+    return _finish_history(model, rows, Y)
 
 
 def _summary(model: StopModel, T: np.ndarray, Y: np.ndarray, h: pd.DataFrame) -> dict[str, Any]:

@@ -217,3 +217,73 @@ def test_cosim_kernel_compiled_and_interpreted_agree(b737, tmp_path):
     assert results[0].shape == (1500, 4)
     assert results[0][:, 0].max() > 1e5                       # it braked
     assert np.allclose(results[0], results[1], rtol=1e-9, atol=1e-6)
+
+
+KERNEL_CASES = [
+    {},
+    dict(braking="autobrake"),
+    dict(thermal="1d", nodes=6, wear=1.0, cooling="correlation", slope=-0.02, headwind=-5.0),
+    dict(wheels="individual", thrust="all-idle", surface="wet", pressure_altitude=1500.0, oat=303.15),
+    dict(tire="rigid", actuator="ideal", anti_skid=False, braking="autobrake"),
+    dict(braking="autobrake", wheels="individual", thermal="1d", actuator="ideal", spoilers=False, aero=False),
+]
+
+
+@pytest.mark.parametrize("opts", KERNEL_CASES)
+def test_stop_kernel_is_the_flattened_system(b737, opts):
+    """The compiled right-hand side equals System.rhs (the components) at arbitrary states."""
+    from brake_model import _stop_kernel as K
+    model = build_stop(b737, 68_000.0, V0, DynamicConfig(**opts))
+    for act in model.actuators:               # an anti-skid limit ramping up from a release
+        act.limit.set(0.3, 0.4 * act.pmax, 2.0e7)
+    P = K.pack(model)
+    rng = np.random.default_rng(1)
+    y0 = model.system.y0()
+    # the autobrake's integral drives its command into both limits and between them
+    for t, integral in ((0.05, -3e7), (0.2, 1e6), (0.45, 3e7), (1.7, -1e6), (6.0, 2e5)):
+        y = y0 * (1.0 + 0.05 * rng.standard_normal(y0.size))
+        for a in model.actuators:
+            if not a.ideal:
+                y[a.offset] = rng.uniform(0.0, a.pmax)
+        for w in model.wheels:
+            if not w.rigid:
+                y[w.offset] = y[model.system.index["airplane.v"]] / w.R * rng.uniform(0.6, 1.02)
+        if model.autobrake is not None:
+            y[model.autobrake.offset] = integral
+        expected = model.system.rhs(t, y)
+        got = K.rhs(t, y, P, K.segment_pieces(model, t))
+        assert np.allclose(got, expected, rtol=1e-11, atol=1e-9), (t, got - expected)
+        out = K.outputs_at(t, y, P, K.segment_pieces(model, t))
+        assert out[K.O_NMAIN] == pytest.approx(model.loads.N_main, rel=1e-12)
+        for i, (w, s) in enumerate(zip(model.wheels, model.stacks)):
+            o = K.NOG + i * K.NOW
+            assert out[o + K.OW_F] == pytest.approx(w.contact.F, rel=1e-12, abs=1e-9)
+            assert out[o + K.OW_TSURF] == pytest.approx(s.surface_T, rel=1e-12)
+            assert out[o + K.OW_TBULK] == pytest.approx(s.bulk_T, rel=1e-12)
+
+
+def test_convection_correlation_folded_as_in_c7():
+    from brake_model._stop_kernel import convection_alpha, correlation_coefficients
+    from brake_model.thermal import disc_convection_coefficient
+    c = correlation_coefficients(0.42, 1.1)
+    for v in (0.0, 3.0, 40.0, 60.0, 87.5):    # laminar and turbulent
+        assert convection_alpha(v, *c, 5.0) == pytest.approx(float(disc_convection_coefficient(v, 0.42, 1.1)) + 5.0,
+                                                             rel=1e-12)
+    assert convection_alpha(-40.0, *c, 0.0) == convection_alpha(40.0, *c, 0.0)
+
+
+@pytest.mark.parametrize("opts", [dict(braking="max-manual"), dict(braking="autobrake", surface="wet"),
+                                  dict(braking="max-manual", anti_skid=False, thermal="1d")])
+def test_compiled_and_solve_ivp_give_the_same_stop(b737, opts):
+    """The two solvers of one assembled model: solve_ivp with slip-crossing events, and the
+    compiled kernel under LSODA deciding at every sample instant."""
+    a = run_stop(b737, 68_000.0, V0, DynamicConfig(solver="solve_ivp", **opts)).summary
+    b = run_stop(b737, 68_000.0, V0, DynamicConfig(solver="compiled", **opts)).summary
+    assert (a["solver"], b["solver"]) == ("solve_ivp", "compiled")
+    assert b["stop_distance_m"] == pytest.approx(a["stop_distance_m"], rel=2e-4)
+    assert b["stop_time_s"] == pytest.approx(a["stop_time_s"], rel=2e-4)
+    assert b["peak_temp_c"] == pytest.approx(a["peak_temp_c"], abs=0.5)
+    assert b["energy_brakes_j"] == pytest.approx(a["energy_brakes_j"], rel=1e-3)
+    assert b["energy_tire_slip_j"] == pytest.approx(a["energy_tire_slip_j"], rel=1e-2)
+    assert abs(sum(b["anti_skid_cycles"]) - sum(a["anti_skid_cycles"])) <= 2
+    assert b["energy_balance_rel_error"] < 1e-4 and a["energy_balance_rel_error"] < 1e-4

@@ -27,17 +27,22 @@ class Autobrake(Component):
 
     Feed-forward: the brake torque that decelerates the airplane and its spinning wheels at the
     target with no other force, p_ff = (R M k a_t - sum tau_f) / (n k_tau mu_BP(T)), with
-    k = 1 + sum I / (M R^2). The integral dI/dt = K_i (a_t - a) (with anti-windup) removes what
-    drag, thrust, rolling friction and slope add. Parameters: target a_t [m/s^2], K_i
-    [Pa/(m/s^2)/s], onset time [s].
+    k = 1 + sum I / (M R^2). The integral removes what drag, thrust, rolling friction and slope
+    add, with back-calculation anti-windup (Astrom & Hagglund, *Advanced PID Control*, 2006,
+    sec. 3.5): dI/dt = K_i (a_t - a) + mean_j(p_cmd,j - p_raw,j) / T_t, where p_raw is the
+    command before clipping to [0, p_max]. The right-hand side stays continuous when the command
+    saturates (conditional integration would switch dI/dt on and off there, a sliding mode that
+    stalls a stiff integrator). Parameters: target a_t [m/s^2], K_i [Pa/(m/s^2)/s], tracking
+    time T_t [s], onset time [s].
     """
 
     def __init__(self, name: str, target: float, loads: GroundLoads, brakes: list[FrictionPair],
                  wheels: list[Wheel], stacks: list[Component], p_max: float, ki: float = 2.0e6,
-                 t_on: float = 0.0) -> None:
+                 t_on: float = 0.0, tracking_time: float = 0.1) -> None:
         super().__init__(name)
         self.target = self.param("target", target, "m/s^2", lo=0.0, lo_open=True, hi=15.0)
         self.ki = self.param("ki", ki, "Pa/(m/s^2)/s", lo=0.0)
+        self.t_track = self.param("tracking_time", tracking_time, "s", lo=0.0, lo_open=True)
         self.t_on = t_on
         self.loads, self.brakes, self.wheels = loads, brakes, wheels
         self.p_max = p_max
@@ -47,6 +52,7 @@ class Autobrake(Component):
         self.stack_ports = [b.heat.node.ports[0] for b in brakes]  # type: ignore[union-attr]
         self.depends_on = tuple(stacks)
         self.p_cmd = [0.0] * len(brakes)
+        self.windup = 0.0          # mean (p_cmd - p_raw) [Pa]
         m = loads.M
         r = sum(w.count * w.R for w in wheels) / loads.n
         # total brake torque that decelerates airplane and wheels at the target, per real brake
@@ -56,22 +62,25 @@ class Autobrake(Component):
     def outputs(self, t, y):
         if t < self.t_on:
             self.p_cmd = [0.0] * len(self.brakes)
+            self.windup = 0.0
             return
         integ = y[self.offset]
         out = []
+        windup = 0.0
         for b, port in zip(self.brakes, self.stack_ports):
             mu = max(fade_mu(port.T, b.mu0, b.Tstar, b.xi), 1e-3)
             p = (self.torque_ff - self.tau_f) / (b.k_tau * mu) + integ
-            out.append(min(max(p, 0.0), self.p_max))
+            p_sat = min(max(p, 0.0), self.p_max)
+            windup += p_sat - p
+            out.append(p_sat)
         self.p_cmd = out
+        self.windup = windup / len(out)
 
     def derivatives(self, t, y, dydt):
         if t < self.t_on:
             return
         err = self.target + self.loads.accel          # > 0: not decelerating enough
-        sat_hi = all(p >= self.p_max for p in self.p_cmd)
-        sat_lo = all(p <= 0.0 for p in self.p_cmd)
-        dydt[self.offset] = 0.0 if (sat_hi and err > 0) or (sat_lo and err < 0) else self.ki * err
+        dydt[self.offset] = self.ki * err + self.windup / self.t_track
 
 
 class AutobrakeDemand:
