@@ -1,12 +1,21 @@
-"""The paper's full nonlinear ground-roll model, assembled from components and solved with
-``scipy.integrate.solve_ivp`` (a stiff method, events): coupled motion (2)-(9) with tire slip,
-weight transfer (11), wheel spin, the thermal ODE (C4) or 1-D conduction coupled to the motion,
-fade (B4), actuator, sampled anti-skid and autobrake.
+"""The paper's full nonlinear ground-roll model, assembled from components and solved with a
+stiff method: coupled motion (2)-(9) with tire slip, weight transfer (11), wheel spin, the
+thermal ODE (C4) or 1-D conduction coupled to the motion, fade (B4), actuator, sampled anti-skid
+and autobrake.
 
-The integration runs in segments: a segment ends at a breakpoint of a command schedule (dead
-time, spoiler deployment) or when the slip of a wheel crosses an anti-skid threshold; the
-anti-skid then decides at its next sample instant, between segments. Nothing in the right-hand
-side changes discontinuously inside a segment.
+Two solvers run the same assembled System (``DynamicConfig.solver``):
+
+* ``"compiled"`` (default): the System flattened into a numba kernel
+  (:mod:`brake_model._stop_kernel`, same state vector, same equations) under scipy's LSODA
+  (``scipy.integrate.ode``). One integration runs from a command breakpoint (a dead time ending,
+  the spoilers fully out) to the next; LSODA continues through the history points and the
+  anti-skid sample instants, where each anti-skid decides from the interpolated state.
+* ``"solve_ivp"``: ``System.rhs`` (the components themselves) under ``scipy.integrate.solve_ivp``.
+  A segment ends at a breakpoint or when the slip of a wheel crosses an anti-skid threshold
+  (an event); the anti-skid then decides at its next sample instant, between segments.
+
+In both, nothing in the right-hand side changes discontinuously inside an integration, and the
+anti-skid acts only between integrations.
 """
 from __future__ import annotations
 
@@ -524,8 +533,8 @@ def _hermite_crossing(t0: float, y0: np.ndarray, t1: float, y1: np.ndarray, i: i
     f0, f1 = f(t0, y0) * h, f(t1, y1) * h
 
     def at(s: float) -> np.ndarray:
-        h00, h10, h01, h11 = 2 * s ** 3 - 3 * s ** 2 + 1, s ** 3 - 2 * s ** 2 + s, -2 * s ** 3 + 3 * s ** 2, s ** 3 - s ** 2
-        return h00 * y0 + h10 * f0 + h01 * y1 + h11 * f1
+        s2, s3 = s * s, s * s * s
+        return (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * f0 + (3 * s2 - 2 * s3) * y1 + (s3 - s2) * f1
 
     lo, hi = 0.0, 1.0                 # y[i] >= level at lo, < level at hi
     for _ in range(60):

@@ -66,3 +66,23 @@ def test_aircraft_list(capsys):
     assert main(["aircraft", "--json"]) == 0
     ids = {a["id"] for a in json.loads(capsys.readouterr().out)}
     assert {"B737-400", "G450", "widebody-410klbf"} <= ids
+
+
+def test_dynamic_stop_both_solvers(capsys, tmp_path):
+    base = ["stop", "--model", "dynamic", "--braking", "max-manual", "--aircraft", "B737-400", "--mass-kg", "60000",
+            "--speed-kt", "120"]
+    h = tmp_path / "h.csv"
+    fast = run_json(capsys, base + ["--history", str(h)])
+    ref = run_json(capsys, base + ["--solver", "solve_ivp"])
+    assert (fast["solver"], ref["solver"]) == ("compiled", "solve_ivp")
+    for k in ("energy_brakes_j", "energy_tire_slip_j", "energy_drag_j", "energy_rolling_j", "work_thrust_j",
+              "energy_potential_j", "energy_balance_rel_error", "max_slip", "mean_decel_mps2"):
+        assert isinstance(fast[k], float)
+    assert fast["stop_distance_m"] == pytest.approx(ref["stop_distance_m"], rel=1e-4)
+    df = pd.read_csv(h)
+    assert df["time_s"].iloc[-1] == pytest.approx(fast["stop_time_s"], rel=1e-12)
+    assert df["position_m"].iloc[-1] == pytest.approx(fast["stop_distance_m"], rel=1e-12)
+    assert df["time_s"].diff().max() <= 1e-3 + 1e-9          # the compiled history: a point every ms
+    r = subprocess.run([sys.executable, "-m", "brake_model.cli"] + base + ["--solver", "fast"], capture_output=True,
+                       text=True)
+    assert r.returncode == 2 and "--solver" in r.stderr and "Traceback" not in r.stderr

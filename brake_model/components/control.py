@@ -3,8 +3,9 @@ sampled anti-skid.
 
 The anti-skid is a digital controller: it decides only at its sample instants and changes the
 pressure-command schedule of its actuator between integrator segments, never inside the
-right-hand side. A zero-crossing event of the slip (checked by the integrator) only tells the
-runner at which sample instant the next decision can change anything.
+right-hand side. The compiled runner calls :meth:`AntiSkid.decide` at every sample instant; the
+solve_ivp runner uses zero-crossing events of the slip only to know at which sample instant the
+next decision can change anything, and calls it there.
 """
 from __future__ import annotations
 
