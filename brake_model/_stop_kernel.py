@@ -314,6 +314,20 @@ def jacobian(t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray) -> np.ndar
 
 
 @njit
+def lsoda_f(t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray, CNT: np.ndarray) -> np.ndarray:
+    """:func:`rhs` as LSODA's callback, counting evaluations in CNT[0]."""
+    CNT[0] += 1
+    return rhs(t, y, P, SEG)
+
+
+@njit
+def lsoda_jac(t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray, CNT: np.ndarray) -> np.ndarray:
+    """:func:`jacobian` as LSODA's callback, counting its n + 1 evaluations in CNT[0]."""
+    CNT[0] += y.size + 1
+    return jacobian(t, y, P, SEG)
+
+
+@njit
 def outputs_at(t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray) -> np.ndarray:
     """The outputs (``OUT``) at one point."""
     OUT = np.empty(NOG + NOW * int(P[K_NW]))
@@ -353,6 +367,9 @@ def warm_up() -> None:
     SEG = np.zeros((1, NSEG))
     rhs(0.0, y, P, SEG)
     jacobian(0.0, y, P, SEG)
+    cnt = np.zeros(1, dtype=np.int64)
+    lsoda_f(0.0, y, P, SEG, cnt)
+    lsoda_jac(0.0, y, P, SEG, cnt)
     outputs_at(0.0, y, P, SEG)
     outputs_along(np.zeros(1), y[:, None], P, SEG[None], np.zeros(1, dtype=np.int64))
 

@@ -97,7 +97,7 @@ class DynamicConfig:
     rtol: float = 1e-6
     solver: str = "compiled"              #: "compiled" (kernel + LSODA, sampled) or "solve_ivp" (events)
     method: str = "LSODA"                 #: solve_ivp's method (the compiled solver is LSODA)
-    output_interval: float = 1e-3         #: history spacing of the compiled solver [s]
+    output_interval: float = 2e-3         #: history spacing of the compiled solver [s]
 
     def validated(self) -> "DynamicConfig":
         check_choice("braking", self.braking, ("max-manual", "autobrake"))
@@ -407,22 +407,6 @@ def _simulate_solve_ivp(model: StopModel) -> StopResult:
     return StopResult(hist, summary, model, T, Y)
 
 
-class _CountedKernel:
-    """The kernel's f and Jacobian as LSODA callbacks, counting the evaluations they cost."""
-
-    def __init__(self, n: int) -> None:
-        self.n_rhs = 0
-        self.n = n
-
-    def f(self, t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray) -> np.ndarray:
-        self.n_rhs += 1
-        return _stop_kernel.rhs(t, y, P, SEG)
-
-    def jac(self, t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray) -> np.ndarray:
-        self.n_rhs += self.n + 1
-        return _stop_kernel.jacobian(t, y, P, SEG)
-
-
 def _simulate_compiled(model: StopModel) -> StopResult:
     """The flattened System (:mod:`brake_model._stop_kernel`) under scipy's LSODA.
 
@@ -436,20 +420,20 @@ def _simulate_compiled(model: StopModel) -> StopResult:
     """
     cfg, sysm = model.config, model.system
     P = _stop_kernel.pack(model)
-    n = sysm.n
     iv = sysm.index["airplane.v"]
     atol = _atol(sysm)
-    cb = _CountedKernel(n)
+    count = np.zeros(1, dtype=np.int64)          # right-hand sides evaluated (the kernel counts)
     Ts = min((a.Ts for a in model.antiskids), default=math.inf)
     dt_out = cfg.output_interval
     segs: list[np.ndarray] = []
     T_out, Y_out, S_out = [0.0], [sysm.y0()], [0]
-    ode = scipy_ode(cb.f, cb.jac).set_integrator("lsoda", rtol=cfg.rtol, atol=atol, nsteps=200_000)
+    ode = scipy_ode(_stop_kernel.lsoda_f, _stop_kernel.lsoda_jac).set_integrator("lsoda", rtol=cfg.rtol, atol=atol,
+                                                                                nsteps=200_000)
 
     def restart(t: float, y: np.ndarray) -> np.ndarray:
         SEG = _stop_kernel.segment_pieces(model, t)
         segs.append(SEG)
-        ode.set_initial_value(y, t).set_f_params(P, SEG).set_jac_params(P, SEG)
+        ode.set_initial_value(y, t).set_f_params(P, SEG, count).set_jac_params(P, SEG, count)
         return SEG
 
     def next_break(after: float) -> float:
@@ -520,7 +504,7 @@ def _simulate_compiled(model: StopModel) -> StopResult:
     outs = _stop_kernel.outputs_along(T, Y, P, np.array(segs), np.array(S_out, dtype=np.int64))
     hist = _history_from_outputs(model, T, Y, outs)
     summary = _summary(model, T, Y, hist)
-    summary.update(wall_time_s=wall, rhs_evaluations=cb.n_rhs, segments=len(segs), solver="compiled",
+    summary.update(wall_time_s=wall, rhs_evaluations=int(count[0]), segments=len(segs), solver="compiled",
                    anti_skid_cycles=[a.cycles for a in model.antiskids])
     return StopResult(hist, summary, model, T, Y)
 
