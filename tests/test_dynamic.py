@@ -273,7 +273,10 @@ def test_convection_correlation_folded_as_in_c7():
 
 
 @pytest.mark.parametrize("opts", [dict(braking="max-manual"), dict(braking="autobrake", surface="wet"),
-                                  dict(braking="max-manual", anti_skid=False, thermal="1d")])
+                                  dict(braking="max-manual", anti_skid=False, thermal="1d"),
+                                  dict(braking="autobrake", actuator="ideal"),
+                                  dict(thermal="1d", cooling="correlation", wear=1.0),
+                                  dict(slope=-0.02, headwind=-5.0, thrust="all-idle", pedal_time=0.0)])
 def test_compiled_and_solve_ivp_give_the_same_stop(b737, opts):
     """The two solvers of one assembled model: solve_ivp with slip-crossing events, and the
     compiled kernel under LSODA deciding at every sample instant."""
@@ -287,3 +290,19 @@ def test_compiled_and_solve_ivp_give_the_same_stop(b737, opts):
     assert b["energy_tire_slip_j"] == pytest.approx(a["energy_tire_slip_j"], rel=1e-2)
     assert abs(sum(b["anti_skid_cycles"]) - sum(a["anti_skid_cycles"])) <= 2
     assert b["energy_balance_rel_error"] < 1e-4 and a["energy_balance_rel_error"] < 1e-4
+
+
+def test_compiled_solver_failure_is_an_error_with_its_time(b737, monkeypatch):
+    """A right-hand side that turns non-finite mid-stop ends the run with a SolverError that
+    says when, never with NaN in the results."""
+    from brake_model import _stop_kernel as K
+    real_pack = K.pack
+
+    def poisoned(model):
+        P = real_pack(model)
+        P[K.K_SPTS] = 1.0            # spoilers out over 1 s ...
+        P[K.K_CLSP] = float("nan")   # ... towards a lift coefficient that is not a number
+        return P
+    monkeypatch.setattr(K, "pack", poisoned)
+    with pytest.raises(SolverError, match=r"at t = "):
+        run_stop(b737, 68_000.0, V0, DynamicConfig())
