@@ -19,12 +19,14 @@ Arrays:
 """
 from __future__ import annotations
 
+import bisect
 import math
 from typing import Any
 
 import numpy as np
 
 from ._jit import njit
+from .components.brake import CommandSchedule
 from .units import G0, SIGMA_SB
 
 # global parameters
@@ -407,7 +409,7 @@ def pack(model: Any) -> np.ndarray:
         P[b + WP_IW] = -1 if w.rigid else w.offset
         if not w.rigid:
             P[b + WP_PEAK], P[b + WP_C4], P[b + WP_TVEPS] = tr.peak_mu, tr.c4, tr.v_eps
-            P[b + WP_C1], P[b + WP_C2], P[b + WP_C3] = tr._c
+            P[b + WP_C1], P[b + WP_C2], P[b + WP_C3] = tr.curve.c1, tr.curve.c2, tr.curve.c3
         P[b + WP_TD], P[b + WP_TAU], P[b + WP_RMAX], P[b + WP_PMAX] = act.Td, act.tau, act.rmax, act.pmax
         P[b + WP_IDEAL], P[b + WP_IP] = float(act.ideal), -1 if act.ideal else act.offset
         P[b + WP_KTAU], P[b + WP_MU0], P[b + WP_TSTAR], P[b + WP_XI], P[b + WP_FWEPS] = \
@@ -434,8 +436,6 @@ def pack(model: Any) -> np.ndarray:
 
 def segment_pieces(model: Any, t: float) -> np.ndarray:
     """SEG: the command pieces that act on each actuator just after time t."""
-    from .components.brake import CommandSchedule
-    import bisect
     out = np.zeros((len(model.actuators), NSEG))
     for i, act in enumerate(model.actuators):
         td = t - act.Td + 1e-9      # the piece that starts at a breakpoint acts from it on
