@@ -19,7 +19,6 @@ Arrays:
 """
 from __future__ import annotations
 
-import bisect
 import math
 from typing import Any
 
@@ -442,6 +441,6 @@ def segment_pieces(model: Any, t: float) -> np.ndarray:
         for col, sched in ((D_T0, act.demand), (L_T0, act.limit)):
             if not isinstance(sched, CommandSchedule):
                 continue            # the autobrake's continuous command is computed in the kernel
-            k = bisect.bisect_right(sched.t, td) - 1
+            k = sched.index(td)
             out[i, col:col + 4] = (sched.t[k] if sched.rate[k] else 0.0, sched.p[k], sched.rate[k], sched.hi)
     return out

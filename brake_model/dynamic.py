@@ -393,7 +393,7 @@ def _simulate_solve_ivp(model: StopModel) -> StopResult:
         sysm.rhs(t, y)      # refresh the outputs (actuator pressure) at t before deciding
         for a in model.antiskids:
             if a.next_time() <= t + 1e-12:
-                a.decide(t, y)
+                a.decide(t, y, a.actuator.p)
     wall = time.perf_counter() - wall0
     if not stopped:
         raise SolverError(f"the airplane did not stop within t_max = {cfg.t_max:g} s "
@@ -489,8 +489,7 @@ def _simulate_compiled(model: StopModel) -> StopResult:
             out = _stop_kernel.outputs_at(t, y, P, SEG)
             for i, a in enumerate(model.antiskids):
                 if a.active:
-                    a.actuator.p = float(out[_stop_kernel.NOG + i * _stop_kernel.NOW + _stop_kernel.OW_P])
-                    a.decide(t, y)
+                    a.decide(t, y, float(out[_stop_kernel.NOG + i * _stop_kernel.NOW + _stop_kernel.OW_P]))
         t_break = next_break(t - eps)
         if t_break <= t + eps:
             SEG = restart(t, y)

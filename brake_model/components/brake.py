@@ -37,9 +37,13 @@ class CommandSchedule:
         self.p.append(p)
         self.rate.append(rate)
 
-    def __call__(self, t: float) -> float:
+    def index(self, t: float) -> int:
+        """The piece acting at t: the last one with t_eff <= t."""
         # the integrator asks mostly about the present, i.e. the last piece
-        i = len(self.t) - 1 if t >= self.t[-1] else bisect.bisect_right(self.t, t) - 1
+        return len(self.t) - 1 if t >= self.t[-1] else bisect.bisect_right(self.t, t) - 1
+
+    def __call__(self, t: float) -> float:
+        i = self.index(t)
         v = self.p[i] + self.rate[i] * (t - self.t[i]) if self.rate[i] else self.p[i]
         return min(max(v, 0.0), self.hi)
 

@@ -169,8 +169,9 @@ class AntiSkid:
         if self.pending == math.inf:
             self.on_crossing(t)
 
-    def decide(self, t: float, y: np.ndarray) -> None:
-        """Sampled decision at t (between integrator segments)."""
+    def decide(self, t: float, y: np.ndarray, p_now: float) -> None:
+        """Sampled decision at t (between integrator segments), from the state y and the brake
+        pressure p_now [Pa] there (an output of the actuator, which the runner evaluates)."""
         self.pending = math.inf
         v = y[self.motion.offset + 1]
         lim = self.actuator.limit
@@ -181,7 +182,7 @@ class AntiSkid:
             return
         s = self.slip_of(y)
         old = self.mode
-        self.mode, level, self.dumped = antiskid_decision(self.mode, s, self.actuator.p, self.s_hi, self.s_lo,
+        self.mode, level, self.dumped = antiskid_decision(self.mode, s, p_now, self.s_hi, self.s_lo,
                                                           self.release_factor, self.dumped)
         if level >= 0.0:
             lim.set(t, level)
