@@ -21,8 +21,9 @@ run: $(STAMP)
 	@echo "The command line is $(VENV)/bin/brake-model (or: source $(VENV)/bin/activate; brake-model --help)."
 	@echo "Report: out/validation/report.html"
 
+# the tests in parallel, one worker per core, each file's tests on one worker (its fixtures once)
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto --dist loadfile
 
 bench: $(STAMP)
 	$(PY) scripts/bench_vmbe.py

@@ -9,5 +9,17 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
+from typing import Any
+
 from brake_model.errors import BrakeModelError, DataFileError, ParameterError, SolverError  # noqa: F401
-from brake_model.params import AircraftParameters, available_aircraft, load_aircraft  # noqa: F401
+
+_FROM_PARAMS = ("AircraftParameters", "available_aircraft", "load_aircraft")
+__all__ = ["BrakeModelError", "DataFileError", "ParameterError", "SolverError", *_FROM_PARAMS]
+
+
+def __getattr__(name: str) -> Any:
+    # the parameter-set names on first use: `brake-model --help` starts without numpy (PEP 562)
+    if name in _FROM_PARAMS:
+        from brake_model import params
+        return getattr(params, name)
+    raise AttributeError(f"module 'brake_model' has no attribute {name!r}")

@@ -27,6 +27,7 @@ from brake_model.errors import DataFileError, ParameterError
 from brake_model.laws.heat_sink import carbon_enthalpy, carbon_specific_heat
 from brake_model.laws.heat_transfer import disc_stack_area, disc_stack_mass
 from brake_model.units import FT, FT_LBF, KT, LBF, PSI, ZERO_C
+from brake_model.vocabulary import AUTOBRAKE_SETTINGS
 
 SCHEMA = "brake-model/aircraft/1"
 PARAMETER_FILE = "parameters.toml"
@@ -146,6 +147,12 @@ _SECTIONS: dict[str, list[_F]] = {
         _F("decel_2_ft_s2", "decel_2", "ft/s^2", 1.0, 20.0, to_si=lambda x: x * FT, required=False),
         _F("decel_3_ft_s2", "decel_3", "ft/s^2", 1.0, 20.0, to_si=lambda x: x * FT, required=False),
         _F("decel_max_ft_s2", "decel_max", "ft/s^2", 1.0, 20.0, to_si=lambda x: x * FT, required=False),
+        _F("max_low_speed_decel_ft_s2", "max_low_speed_decel", "ft/s^2", 1.0, 20.0, to_si=lambda x: x * FT,
+           required=False),
+        _F("max_switch_speed_kt", "max_switch_speed", "kt", 10.0, 150.0, to_si=lambda x: x * KT, required=False),
+        _F("switch_blend_kt", "switch_blend", "kt", 0.1, 10.0, to_si=lambda x: x * KT, required=False),
+        _F("decel_lo_mps2", "decel_lo", "m/s^2", 0.3, 6.0, required=False),
+        _F("decel_med_mps2", "decel_med", "m/s^2", 0.3, 6.0, required=False),
     ],
     "wheel_thermal": [
         _F("housing_mass_kg", "housing_mass", "kg", 1.0, 500.0),
@@ -164,6 +171,9 @@ _SECTIONS: dict[str, list[_F]] = {
         _F("fuse_plug_melt_c", "fuse_plug_melt", "C", 80.0, 400.0, to_si=_c_to_k),
         _F("fuse_plug_time_constant_s", "fuse_plug_time_constant", "s", 1.0, 3_600.0),
         _F("sensor_time_constant_s", "sensor_time_constant", "s", 0.1, 600.0),
+        _F("btms_scale_low_c", "btms_scale_low", "C", 0.0, 500.0, to_si=_c_to_k, required=False),
+        _F("btms_scale_high_c", "btms_scale_high", "C", 100.0, 1500.0, to_si=_c_to_k, required=False),
+        _F("btms_scale_max", "btms_scale_max", "-", 1.0, 100.0, required=False),
         _F("fan_air_speed_mps", "fan_air_speed", "m/s", 0.5, 50.0, required=False),
     ],
     "cooling": [
@@ -317,6 +327,15 @@ class HeatStack(_Tracked):
             return self.mass(wear) * carbon_specific_heat(temp)
         return self.mass(wear) * self.specific_heat  # type: ignore[operator]
 
+    def capacity_law(self, wear: float = 0.0) -> Callable[[float], float]:
+        """The heat capacity M_B c_B(T) [J/K] of all brakes as a function of the temperature [K],
+        the mass evaluated once (an integrator calls it thousands of times)."""
+        mass = self.mass(wear)
+        if self.material == "carbon":
+            return lambda temp: mass * carbon_specific_heat(temp)
+        cp = self.specific_heat
+        return lambda temp: mass * cp  # type: ignore[operator]
+
     def stored_heat(self, wear: float, temp_from: float, temp_to: float) -> float:
         """Heat [J] that takes all brakes' stacks from ``temp_from`` to ``temp_to`` [K]: M_B c_B dT
         for steel, M_B [h(T1) - h(T0)] for carbon (the enthalpy form of Eq C4)."""
@@ -461,14 +480,33 @@ class AutobrakeGains(_Tracked):
     decel_2: float | None = None
     decel_3: float | None = None
     decel_max: float | None = None
+    #: MAX below a ground speed (the 737's 12 ft/s^2 below 80 kt), blended over +-switch_blend
+    max_low_speed_decel: float | None = None
+    max_switch_speed: float | None = None
+    switch_blend: float | None = None
+    decel_lo: float | None = None       #: Airbus LO and MED [m/s^2]
+    decel_med: float | None = None
+
+    def settings(self) -> tuple[str, ...]:
+        """The landing settings this airplane's file gives, in the order of AUTOBRAKE_SETTINGS."""
+        return tuple(k for k in AUTOBRAKE_SETTINGS if getattr(self, f"decel_{k}") is not None)
 
     def target(self, setting: str) -> float:
-        """The deceleration target [m/s^2] of a landing setting "1", "2", "3" or "max"."""
-        value = getattr(self, f"decel_{setting}", None)
+        """The deceleration target [m/s^2] of a landing setting (above the switch speed for MAX)."""
+        return self.schedule(setting)[0]
+
+    def schedule(self, setting: str) -> tuple[float, float, float, float]:
+        """A setting's targets for :func:`brake_model.laws.actuation.autobrake_target`: (target,
+        low-speed target [m/s^2], switch speed, blend [m/s]); one target for all speeds unless the
+        file gives MAX a low-speed target."""
+        value = getattr(self, f"decel_{setting}", None) if setting in AUTOBRAKE_SETTINGS else None
         if value is None:
-            raise DataFileError(f"autobrake.decel_{setting}_ft_s2 is not given: this airplane's file has no "
-                                f"autobrake setting {setting}")
-        return float(value)
+            raise DataFileError(f"the parameter file has no autobrake setting {setting} (it has "
+                                f"{', '.join(self.settings()) or 'none'})")
+        if setting == "max" and self.max_low_speed_decel is not None:
+            return (float(value), float(self.max_low_speed_decel), float(self.max_switch_speed),  # type: ignore
+                    float(self.switch_blend))  # type: ignore[arg-type]
+        return float(value), float(value), 0.0, 1.0
 
 
 @dataclass(frozen=True)
@@ -501,6 +539,19 @@ class WheelThermal(_Tracked):
     fuse_plug_melt: float
     fuse_plug_time_constant: float
     sensor_time_constant: float
+    #: a BTMS-style display (brake_model.laws.wheel_heat.btms_reading): the indicated
+    #: temperatures [K] that read 0 and btms_scale_max; None where no scale is published
+    btms_scale_low: float | None = None
+    btms_scale_high: float | None = None
+    btms_scale_max: float | None = None
+
+    def btms(self, indicated_temp: float) -> float | None:
+        """The display's reading of an indicated temperature [K]; None without a scale."""
+        if self.btms_scale_max is None:
+            return None
+        from brake_model.laws.wheel_heat import btms_reading
+        return btms_reading(indicated_temp, self.btms_scale_low, self.btms_scale_high,  # type: ignore[arg-type]
+                            self.btms_scale_max)
     fan_air_speed: float | None = None
 
 
@@ -805,6 +856,27 @@ def _check_friction(path: Path, vals: dict[str, Any]) -> None:
                             f"high_energy_fall_end_c")
 
 
+def _check_autobrake(path: Path, vals: dict[str, Any]) -> None:
+    """MAX's low-speed target comes with its switch speed and blend, and with MAX itself."""
+    low = ("max_low_speed_decel", "max_switch_speed", "switch_blend")
+    given = [a for a in low if a in vals]
+    if given and (len(given) < len(low) or "decel_max" not in vals):
+        raise DataFileError(f"{path}: autobrake needs decel_max_ft_s2, max_low_speed_decel_ft_s2, "
+                            f"max_switch_speed_kt and switch_blend_kt together (given: "
+                            f"{', '.join(_KEY_OF[a] for a in given)})")
+
+
+def _check_btms(path: Path, vals: dict[str, Any]) -> None:
+    """A display scale is its two temperatures and its top reading, the low below the high."""
+    keys = ("btms_scale_low", "btms_scale_high", "btms_scale_max")
+    given = [a for a in keys if a in vals]
+    if given and len(given) < len(keys):
+        raise DataFileError(f"{path}: wheel_thermal needs btms_scale_low_c, btms_scale_high_c and btms_scale_max "
+                            f"together (given: {', '.join(_KEY_OF[a] for a in given)})")
+    if given and not vals["btms_scale_low"] < vals["btms_scale_high"]:
+        raise DataFileError(f"{path}: wheel_thermal.btms_scale_low_c must be below btms_scale_high_c")
+
+
 #: the sections that are one flat table each, and their classes
 _SIMPLE_SECTIONS = {"friction": Friction, "wheel": Wheel, "actuator": Actuator, "anti_skid": AntiSkid,
                     "autobrake": AutobrakeGains, "cooling": Cooling, "aero": Aero, "engines": Engines,
@@ -860,6 +932,10 @@ def parse_aircraft(raw: dict[str, Any], path: Path, variant: str | None = None) 
             vals = _parse_section(path, name, raw[name], _SECTIONS[name], given)
             if name == "friction":
                 _check_friction(path, vals)
+            if name == "autobrake":
+                _check_autobrake(path, vals)
+            if name == "wheel_thermal":
+                _check_btms(path, vals)
             kw[name] = cls(**vals)
     if "tire" in raw:
         t = dict(raw["tire"]) if isinstance(raw["tire"], dict) else {}

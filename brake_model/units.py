@@ -9,8 +9,7 @@ Pound-force: 1 lbf = 4.4482216152605 N (exact, from the international pound and 
 """
 from __future__ import annotations
 
-import numpy as np
-import numpy.typing as npt
+from typing import TYPE_CHECKING, Union
 
 G0 = 9.80665                      #: standard gravity [m/s^2]
 FT = 0.3048                       #: foot [m], exact
@@ -29,7 +28,11 @@ ZERO_C = 273.15                   #: 0 degC [K]
 HP = 550.0 * FT_LBF               #: mechanical horsepower [W]
 SIGMA_SB = 5.670374419e-8         #: Stefan-Boltzmann constant [W/(m^2 K^4)]
 
-Num = float | npt.NDArray[np.float64]
+if TYPE_CHECKING:
+    import numpy as np
+    import numpy.typing as npt
+#: a float or an array of them (numpy is not imported for it: `brake-model --help` starts without)
+Num = Union[float, "npt.NDArray[np.float64]"]
 
 
 def kt_to_mps(speed_kt: Num) -> Num:

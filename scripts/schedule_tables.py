@@ -31,10 +31,13 @@ def main(path: str) -> None:
     c = s["cooling"]
     print("\nCooling time [min] after an event of this energy [million ft-lb per brake]:\n")
     keys = [k for k in c if k.endswith("_min")]
-    print("| energy | " + " | ".join(k[:-4].replace("_", " ") for k in keys) + " | indicated when ready [C] |")
-    print("|---" * (len(keys) + 2) + "|")
+    btms = any(b is not None for b in c.get("btms_peak", []))
+    print("| energy | " + " | ".join(k[:-4].replace("_", " ") for k in keys) + " | indicated when ready [C] "
+          "| indicated peak [C] |" + (" BTMS peak |" if btms else ""))
+    print("|---" * (len(keys) + 3 + btms) + "|")
     for n, e in enumerate(c["energy"]):
-        print(f"| {e:g} | " + " | ".join(_f(c[k][n]) for k in keys) + f" | {_f(c['indicated_temp_c'][n], '.0f')} |")
+        print(f"| {e:g} | " + " | ".join(_f(c[k][n]) for k in keys) + f" | {_f(c['indicated_temp_c'][n], '.0f')} "
+              f"| {_f(c['indicated_peak_c'][n], '.0f')} |" + (f" {_f(c['btms_peak'][n])} |" if btms else ""))
     z = s["caution_zone"]
     print(f"\nNo special procedure up to {s['no_special_procedure_max']:.1f}; caution {_f(z[0])} to {_f(z[1])}; "
           f"fuse-plug melt from {_f(s['fuse_plug_melt_min'])}. Wind: {r['wind_rule']['text']}. "

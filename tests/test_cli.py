@@ -100,6 +100,7 @@ def test_every_flag_has_help_and_shows_its_default():
     from brake_model.apps.cli import build_parser
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
     for name, parser in sub.choices.items():
+        assert f"usage: brake-model {name}" in parser.format_help().replace("\n", " ")   # --help prints it
         formatter = parser._get_formatter()
         for action in parser._actions:
             if not action.option_strings or action.dest == "help":

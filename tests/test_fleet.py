@@ -41,12 +41,10 @@ def test_rto_books_close_and_models_agree(name):
     assert (s["oxidation_margin_c"] is None) == (ac.heat_stack.material == "steel")
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("name", FLEET)
-def test_every_command_runs(name, tmp_path):
-    ac = load_aircraft(name)
+def _commands(name: str, ac, tmp_path) -> list[list[str]]:
     m = f"{0.85 * ac.airplane.mstow:.0f}"
-    runs = [["vmbe", "--aircraft", name, "--mass-kg", m],
+    land = f"{0.75 * ac.airplane.mstow:.0f}"
+    return [["vmbe", "--aircraft", name, "--mass-kg", m],
             ["stop", "--aircraft", name, "--mass-kg", m, "--brakes-on-gs-kt", "130"],
             ["stop", "--model", "dynamic", "--aircraft", name, "--mass-kg", m, "--brakes-on-gs-kt", "130"],
             ["rto", "--aircraft", name, "--mass-kg", m, "--v1-kcas", "110", "--vef-kcas", "106"],
@@ -54,27 +52,50 @@ def test_every_command_runs(name, tmp_path):
              "130"],
             ["cooling", "--aircraft", name, "--h-w-m2k", "30", "--brake-temp-c", "500", "--oat-c", "20",
              "--target-temp-c", "150"],
-            ["landing", "--aircraft", name, "--mass-kg", f"{0.75 * ac.airplane.mstow:.0f}", "--touchdown-kias", "130"],
-            ["landing", "--aircraft", name, "--mass-kg", f"{0.75 * ac.airplane.mstow:.0f}", "--touchdown-kias", "130",
-             "--model", "point-mass", "--reverse-thrust"],
-            ["fmu", "--aircraft", name, "--out", str(tmp_path / "gear.fmu")]]
-    for argv in runs:
-        r = subprocess.run([sys.executable, "-m", "brake_model", *argv, "--json"], capture_output=True, text=True,
-                           timeout=300)
-        assert r.returncode == 0, (argv, r.stderr[-400:])
-        json.loads(r.stdout)
-    r = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", name, "--out",
-                        str(tmp_path / "cs"), "--json"], capture_output=True, text=True, timeout=600,
-                       env=coarse_scenarios(tmp_path / "scen"))
-    assert r.returncode == 0, r.stderr[-400:]
-    s = json.loads(r.stdout)
+            ["landing", "--aircraft", name, "--mass-kg", land, "--touchdown-kias", "130"],
+            ["landing", "--aircraft", name, "--mass-kg", land, "--touchdown-kias", "130", "--model", "point-mass",
+             "--reverse-thrust"],
+            ["fmu", "--aircraft", name, "--out", str(tmp_path / "gear.fmu")],
+            ["cooling-schedule", "--aircraft", name, "--out", str(tmp_path / "cs")]]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", FLEET)
+def test_every_command_runs(name, tmp_path):
+    ac = load_aircraft(name)
+    env = coarse_scenarios(tmp_path / "scen")       # the cooling schedule on a coarse grid
+    todo = [[sys.executable, "-m", "brake_model", *argv, "--json"] for argv in _commands(name, ac, tmp_path)]
+    done: dict[str, dict] = {}
+    while todo:                                      # two at a time: the test machine has two cores
+        batch, todo = todo[:2], todo[2:]
+        procs = [(argv, subprocess.Popen(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env))
+                 for argv in batch]
+        for argv, p in procs:
+            out, err = p.communicate(timeout=600)
+            assert p.returncode == 0, (argv[3:], err[-400:])
+            done[" ".join(argv[3:5])] = json.loads(out)
+    s = done["cooling-schedule --aircraft"]
     assert s["no_special_procedure_max"] < s["caution_zone"][0] < s["fuse_plug_melt_min"], name
+    assert s["reference_energy"]["oat_c"] == [20.0] and len(s["reference_energy"]["values"][0][0][0]) == 2
+    for f in ("reference_energy.csv", "adjusted_energy.csv", "cooling.csv", "cooling_schedule.png",
+              "cooling_schedule.html"):
+        assert (tmp_path / "cs" / f).stat().st_size > 0, f
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", FLEET)
+def test_every_sweep_model_runs(name, tmp_path):
+    """A sweep's cases of every model for every airplane, as a worker runs them (the Dask side of
+    the sweeps is tested in test_sweep.py)."""
+    from brake_model.apps.sweep import load_config
+    from brake_model.apps.sweep_cases import run_cases
+    m = f"{0.85 * load_aircraft(name).airplane.mstow:.0f}"
     models = {"analytic": "", "dynamic": "brakes_on_gs_kt = [120]\n", "jsbsim": "v1_kcas = [110]\n",
               "jsbsim-vmbe": ""}
     for model, extra in models.items():
-        cfg = tmp_path / f"{model}.toml"
-        cfg.write_text(f'[sweep]\nmodel = "{model}"\naircraft = "{name}"\n[grid]\nmass_kg = [{m}]\n{extra}')
-        r = subprocess.run([sys.executable, "-m", "brake_model", "sweep", str(cfg), "--out", str(tmp_path / model),
-                            "--workers", "1", "--json"], capture_output=True, text=True, timeout=600)
-        assert r.returncode == 0, (model, r.stderr[-400:])
-        assert json.loads(r.stdout)["failed"] == 0, model
+        path = tmp_path / f"{model}.toml"
+        path.write_text(f'[sweep]\nmodel = "{model}"\naircraft = "{name}"\n[grid]\nmass_kg = [{m}]\n{extra}')
+        cfg = load_config(path)
+        rows = run_cases(cfg.model, cfg.aircraft, list(cfg.cases.to_dict("index").items()), cfg.outputs)
+        assert len(rows) == 1 and rows[0][1]["status"] == "ok", (model, rows)
+        assert any(rows[0][1][k] is not None for k in cfg.outputs), (model, rows)

@@ -124,3 +124,38 @@ def test_every_airplane_has_its_soak():
         assert ac.wheel_thermal.fuse_plug_melt - ZERO_C == pytest.approx(177.0)
         s = hs.soak(hs.network(ac), hs.stack_temp_after(ac, 0.8 * e, 288.15), 288.15, _ground())
         assert s.melt_time is None and s.fuse_plug_peak_time > 5 * 60.0
+
+
+def test_btms_scale():
+    """The display law from its definition (the 757's 0-9 over 100-650 C): the ends, the middle,
+    clipped outside; the soak's BTMS peak is the law at the indicated peak, None without a scale."""
+    from brake_model.laws.wheel_heat import btms_reading
+    lo, hi = 100.0 + ZERO_C, 650.0 + ZERO_C
+    assert btms_reading(lo, lo, hi, 9.0) == 0.0 and btms_reading(hi, lo, hi, 9.0) == 9.0
+    assert btms_reading(375.0 + ZERO_C, lo, hi, 9.0) == pytest.approx(4.5, rel=1e-12)
+    assert btms_reading(20.0 + ZERO_C, lo, hi, 9.0) == 0.0 and btms_reading(900.0 + ZERO_C, lo, hi, 9.0) == 9.0
+    ac = load_aircraft("B737-400")
+    out = hs.after_stop(ac, 40e6 * FT_LBF, 288.15, 288.15)
+    assert out["indicated_peak_btms"] == pytest.approx(btms_reading(out["indicated_peak_c"] + ZERO_C, lo, hi, 9.0),
+                                                       rel=1e-12)
+    assert hs.after_stop(load_aircraft("A320"), 20e6 * FT_LBF, 288.15, 288.15)["indicated_peak_btms"] is None
+
+
+@pytest.mark.parametrize("edit,needle", [
+    (("btms_scale_max = 9\n", ""), "btms_scale_low_c, btms_scale_high_c and btms_scale_max together"),
+    (("btms_scale_low_c = 100\n", "btms_scale_low_c = 700\n"), "out of range"),
+    (("btms_scale_low_c = 100\n", "btms_scale_low_c = 400\n"), "btms_scale_high_c = 650\n"),
+    (("max_switch_speed_kt = 80.0\n", ""), "max_switch_speed_kt and switch_blend_kt together"),
+])
+def test_partial_scales_and_switches_are_refused(tmp_path, edit, needle):
+    from pathlib import Path
+    from brake_model.errors import DataFileError
+    text = (Path(__file__).resolve().parent.parent / "aircraft" / "B737-400" / "parameters.toml").read_text()
+    assert edit[0] in text
+    p = tmp_path / "parameters.toml"
+    p.write_text(text.replace(edit[0], edit[1], 1))
+    if needle.endswith("\n"):            # a low end above the high end
+        p.write_text(text.replace(edit[0], edit[1], 1).replace(needle, "btms_scale_high_c = 300\n", 1))
+        needle = "must be below"
+    with pytest.raises(DataFileError, match=needle):
+        load_aircraft(p)

@@ -14,7 +14,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def _run(argv, cwd, timeout=900):
     r = subprocess.run(argv, cwd=cwd, capture_output=True, text=True, timeout=timeout,
-                       env={k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")})
+                       env={k: v for k, v in os.environ.items()
+                            if k not in ("PYTHONPATH", "VIRTUAL_ENV", "PYTHONDONTWRITEBYTECODE")})
     assert r.returncode == 0, f"{argv}: {r.stderr[-800:]}"
     return r.stdout
 
@@ -24,9 +25,11 @@ def test_wheel_in_a_fresh_venv_runs_every_kind_of_command(tmp_path):
     _run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w",
           str(tmp_path / "dist"), str(ROOT)], tmp_path)
     wheel = next((tmp_path / "dist").glob("brake_model-*.whl"))
-    _run([sys.executable, "-m", "venv", str(tmp_path / "venv")], tmp_path)
+    # the fresh environment needs no pip of its own: this one's installs into it (--python); no
+    # .pyc of every dependency up front (--no-compile: Python writes those it imports)
+    _run([sys.executable, "-m", "venv", "--without-pip", str(tmp_path / "venv")], tmp_path)
     py = tmp_path / "venv" / "bin" / "python"
-    _run([str(py), "-m", "pip", "install", "-q", str(wheel)], tmp_path)
+    _run([sys.executable, "-m", "pip", "--python", str(py), "install", "-q", "--no-compile", str(wheel)], tmp_path)
     bm = str(tmp_path / "venv" / "bin" / "brake-model")
     work = tmp_path / "work"          # away from the clone: only the installed copy can answer
     work.mkdir()

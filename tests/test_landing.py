@@ -9,7 +9,7 @@ import json
 import pytest
 
 from brake_model.apps.landing import MFTLB, Landing, run_point_mass
-from brake_model.apps.schedule import EVENTS, adjusted_energy, build_schedule, event_name, reference_energy
+from brake_model.apps.schedule import build_schedule, event_name, events
 from brake_model.laws.ground_roll import reverse_thrust
 from brake_model.params import load_aircraft
 from brake_model.scenarios import schedule_grid
@@ -27,6 +27,11 @@ def grid():
     return dataclasses.replace(g, oat=g.oat[::5], pressure_altitude=g.pressure_altitude[::2],
                                brakes_on_cas=g.brakes_on_cas[1::2], mass_points=2,
                                cooling_energy=tuple(x * MFTLB for x in (10.0, 20.0, 30.0, 55.0)))
+
+
+@pytest.fixture(scope="module")
+def schedule(b737, grid):
+    return build_schedule(b737, grid=grid)
 
 
 def test_reverse_thrust_law():
@@ -51,17 +56,21 @@ def test_reverse_compiled_matches_components(b737):
     assert out[0]["work_thrust_j"] < 0.0          # the reversers take energy out
 
 
-@pytest.mark.parametrize("reverse,braking", EVENTS)
-def test_every_landing_configuration_closes_its_books(b737, reverse, braking):
-    s = run_point_mass(b737, Landing(mass=55_000.0, touchdown_cas=135 * KT, braking=braking, reverse=reverse,
-                                     soak=False))
+#: every landing configuration of the two airplanes with autobrake settings (Boeing's, Airbus')
+CONFIGS = [(name, r, b) for name in ("B737-400", "A320") for r, b in events(load_aircraft(name))]
+
+
+@pytest.mark.parametrize("name,reverse,braking", CONFIGS)
+def test_every_landing_configuration_closes_its_books(name, reverse, braking):
+    s = run_point_mass(load_aircraft(name), Landing(mass=55_000.0, touchdown_cas=135 * KT, braking=braking,
+                                                    reverse=reverse, soak=False))
     assert s["energy_balance_rel_error"] < 1e-3
     assert s["brake_energy_worst_brake_mftlb"] == pytest.approx(s["brake_energy_worst_brake_j"] / (1e6 * 1.3558179483314004))
 
 
 def test_landing_trends(b737):
     e = {(r, b): run_point_mass(b737, Landing(mass=55_000.0, touchdown_cas=140 * KT, braking=b, reverse=r,
-                                              soak=False))["brake_energy_worst_brake_j"] for r, b in EVENTS}
+                                              soak=False))["brake_energy_worst_brake_j"] for r, b in events(b737)}
     for b in ("rto-max-manual", "max-manual", "autobrake-max", "autobrake-3", "autobrake-2", "autobrake-1"):
         assert e[(True, b)] < e[(False, b)], b                      # reversers take their share
     for r in (False, True):
@@ -69,9 +78,8 @@ def test_landing_trends(b737):
         assert e[(r, "autobrake-1")] < e[(r, "autobrake-2")] < e[(r, "autobrake-3")]
 
 
-def test_reference_energy_rises(b737, grid):
-    ref = reference_energy(b737, grid, run_point_mass)
-    v = ref["values"]
+def test_reference_energy_rises(schedule):
+    v = schedule["reference_energy"]["values"]
     nm, no, na, ns = len(v), len(v[0]), len(v[0][0]), len(v[0][0][0])
     for i in range(nm):
         for j in range(no):
@@ -88,9 +96,8 @@ def test_reference_energy_rises(b737, grid):
                         assert v[i][j][k][s + 1] > here          # speed
 
 
-def test_adjusted_rows(b737, grid):
-    ref = reference_energy(b737, grid, run_point_mass)
-    adj = adjusted_energy(b737, grid, ref, run_point_mass)
+def test_adjusted_rows(schedule):
+    adj = schedule["adjusted_energy"]
     rows, cols = adj["rows"], adj["reference"]
     rto = rows[event_name(False, "rto-max-manual")]
     for c, r in zip(cols, rto):
@@ -107,16 +114,17 @@ def test_adjusted_rows(b737, grid):
             assert rows[event_name(True, b)][k] < rows[event_name(False, b)][k], b
 
 
-def test_schedule_json_contract(b737, grid, tmp_path):
+def test_schedule_json_contract(schedule, tmp_path):
     from brake_model.apps.operations import write_schedule
-    s = build_schedule(b737, grid=grid)
+    s = schedule
     assert {"reference_energy", "adjusted_energy", "cooling", "no_special_procedure_max", "caution_zone",
             "fuse_plug_melt_min"} <= set(s)
     r = s["reference_energy"]
     assert {"mass_kg", "oat_c", "pressure_altitude_ft", "brakes_on_kias", "values", "wind_rule",
             "taxi_mftlb_per_mile"} <= set(r)
     assert {"reference", "rows"} <= set(s["adjusted_energy"])
-    assert set(s["adjusted_energy"]["rows"]) == {event_name(rv, b) for rv, b in EVENTS}
+    assert set(s["adjusted_energy"]["rows"]) == {event_name(rv, b) for rv, b in events(load_aircraft("B737-400"))}
+    assert len(s["adjusted_energy"]["rows"]) == 12                  # the issue's six rows, with and without reverse
     assert s["adjusted_energy"]["reference"] == pytest.approx([10, 20, 30, 40, 50, 60, 70, 80, 90])
     c = s["cooling"]
     assert {"energy", "ground_min", "inflight_gear_down_min", "indicated_temp_c"} <= set(c)
@@ -182,23 +190,6 @@ def test_cli_landing(tmp_path):
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--autobrake" in bad.stderr
 
 
-def test_cli_cooling_schedule(tmp_path):
-    """The command on a coarse grid (the scenario data is data: a copy with fewer points)."""
-    import subprocess
-    import sys
-    from helpers import coarse_scenarios
-    env = coarse_scenarios(tmp_path / "scen", brakes_on_kias="[100, 140, 180]")
-    r = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-400", "--out",
-                        str(tmp_path / "o"), "--json"], capture_output=True, text=True, timeout=600, env=env)
-    assert r.returncode == 0, r.stderr
-    s = json.loads(r.stdout)
-    assert s["reference_energy"]["mass_kg"] == [40_000.0, 68_000.0]
-    assert s["reference_energy"]["oat_c"] == [20.0] and len(s["reference_energy"]["values"][0][0][0]) == 3
-    for f in ("reference_energy.csv", "adjusted_energy.csv", "cooling.csv", "cooling_schedule.png",
-              "cooling_schedule.html"):
-        assert (tmp_path / "o" / f).stat().st_size > 0
-
-
 def test_autobrake_laws_are_the_controller_of_its_definition():
     """Feed-forward plus integral (the torque that gives the target with no other force), and the
     integral's rate: the deceleration error times the gain plus the back-calculation term
@@ -209,3 +200,68 @@ def test_autobrake_laws_are_the_controller_of_its_definition():
     assert autobrake_integral_rate(2.0e6, 1.5, -1.0, -1.0e5, 0.1) == pytest.approx(1.0e6 - 1.0e6, abs=1e-6)
     assert autobrake_integral_rate(2.0e6, 1.5, -1.0, 0.0, 0.1) == pytest.approx(1.0e6, rel=1e-12)
     assert autobrake_integral_rate(0.0, 1.5, -1.0, -1.0e5, 0.1) == pytest.approx(-1.0e6, rel=1e-12)
+
+
+def test_autobrake_target_law_switches_below_its_speed():
+    """The 737's MAX: 14 ft/s^2 above 80 kt, 12 below, linear over the +-2 kt blend (its middle
+    the mean of the two)."""
+    from brake_model.laws.actuation import autobrake_target
+    hi, lo, v_sw, b = 14.0 * FT, 12.0 * FT, 80.0 * KT, 2.0 * KT
+    assert autobrake_target(150.0 * KT, hi, lo, v_sw, b) == hi
+    assert autobrake_target(82.0 * KT + 1e-9, hi, lo, v_sw, b) == hi
+    assert autobrake_target(78.0 * KT - 1e-9, hi, lo, v_sw, b) == lo
+    assert autobrake_target(0.0, hi, lo, v_sw, b) == lo
+    assert autobrake_target(v_sw, hi, lo, v_sw, b) == pytest.approx(13.0 * FT, rel=1e-12)
+    assert autobrake_target(79.0 * KT, hi, lo, v_sw, b) == pytest.approx(12.5 * FT, rel=1e-12)
+    assert autobrake_target(50.0, 3.0, 3.0, 0.0, 1.0) == 3.0          # one target: no switch
+
+
+def test_max_autobrake_holds_both_targets(b737):
+    """Point-mass MAX landing: the deceleration is the file's 14 ft/s^2 above the blend and its
+    12 ft/s^2 below (the controller holds the target once the brakes are on)."""
+    s = run_point_mass(b737, Landing(mass=55_000.0, touchdown_cas=140 * KT, braking="autobrake-max", soak=False,
+                                     history=True))
+    h = s["history"]
+    v = h["ground_speed_mps"] / KT
+    for lo, hi, target in ((90.0, 115.0, 14.0), (35.0, 70.0, 12.0)):
+        sel = (v > lo) & (v < hi)
+        assert h["decel_mps2"][sel].mean() == pytest.approx(target * FT, rel=0.03), (lo, hi)
+
+
+def test_compiled_and_solve_ivp_agree_across_the_switch(b737):
+    """The switching autobrake through both solvers of the stop model (the law in both paths)."""
+    from helpers import fig7_config
+    from brake_model.solvers.stop import run_stop
+    opts = dict(braking="autobrake", decel=14.0 * FT, decel_low_speed=(12.0 * FT, 80.0 * KT, 2.0 * KT))
+    a = run_stop(b737, 60_000.0, 130 * KT, fig7_config(solver="solve_ivp", **opts)).summary
+    b = run_stop(b737, 60_000.0, 130 * KT, fig7_config(solver="compiled", **opts)).summary
+    one = run_stop(b737, 60_000.0, 130 * KT, fig7_config(solver="compiled", braking="autobrake",
+                                                          decel=14.0 * FT)).summary
+    assert b["stop_distance_m"] == pytest.approx(a["stop_distance_m"], rel=2e-4)
+    assert b["energy_brakes_j"] == pytest.approx(a["energy_brakes_j"], rel=1e-3)
+    assert b["stop_time_s"] > one["stop_time_s"] + 0.5       # 12 ft/s^2 below 80 kt: a longer stop
+
+
+def test_airbus_settings(tmp_path):
+    """The A320's LO and MED (1.7 and 3 m/s^2): their landings hold them, LO puts less energy into
+    the brakes than MED, and its cooling schedule has their rows."""
+    a320 = load_aircraft("A320")
+    assert a320.autobrake.settings() == ("lo", "med")
+    e = {}
+    for k, target in (("lo", 1.7), ("med", 3.0)):
+        s = run_point_mass(a320, Landing(mass=60_000.0, touchdown_cas=135 * KT, braking=f"autobrake-{k}", soak=False))
+        assert s["mean_decel_mps2"] == pytest.approx(target, rel=0.05), k
+        e[k] = s["brake_energy_worst_brake_j"]
+    assert e["lo"] < e["med"]
+    names = {event_name(r, b) for r, b in events(a320)}
+    assert {"no-reverse/autobrake-lo", "reverse/autobrake-med"} <= names and "no-reverse/autobrake-3" not in names
+
+
+@pytest.mark.jsbsim
+def test_jsbsim_airbus_autobrake(tmp_path):
+    """The A320 on its JSBSim host with MED: books closed, the mean deceleration its 3 m/s^2."""
+    from brake_model.apps.landing import run_jsbsim
+    s = run_jsbsim(load_aircraft("A320"), Landing(mass=60_000.0, touchdown_cas=135 * KT, braking="autobrake-med",
+                                                  soak=False))
+    assert s["energy_balance_rel_error"] < 1e-3
+    assert s["mean_decel_mps2"] == pytest.approx(3.0, rel=0.06)

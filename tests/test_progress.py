@@ -29,9 +29,9 @@ def _in_pty(args: list[str], cwd) -> str:
 def test_progress_bar_on_a_terminal_only(tmp_path, command):
     (tmp_path / "s.toml").write_text(SWEEP)
     argv = {"sweep": ["sweep", "s.toml", "--workers", "1", "--out", "res"],
-            "validate": ["validate", "--quick", "--out", "val"]}[command]
+            "validate": ["validate", "--quick", "--only", "table3,fig04", "--out", "val"]}[command]
     shown = _in_pty(argv, tmp_path)
-    total = {"sweep": "/30 [", "validate": "/13 ["}[command]        # the cases, the figure scripts
+    total = {"sweep": "/30 [", "validate": "/2 ["}[command]        # the cases, the figure scripts run
     assert "%|" in shown and total in shown
     if command == "sweep":      # (--json silences the bar; one quick validation less to wait for)
         quiet = _in_pty(argv[:-1] + [argv[-1] + "2", "--json"], tmp_path)

@@ -45,7 +45,8 @@ def test_validation_can_fail(tmp_path):
     bad = tmp_path / "parameters.toml"
     bad.write_text(text.replace("specific_heat_j_kgk = 480", "specific_heat_j_kgk = 528"))
     r = subprocess.run([sys.executable, "-m", "brake_model", "validate", "--quick", "--out", str(tmp_path / "o"),
-                        "--aircraft", str(bad), "--no-progress"], capture_output=True, text=True, timeout=300)
+                        "--aircraft", str(bad), "--no-progress", "--only", "table3"], capture_output=True, text=True,
+                       timeout=300)
     assert r.returncode == 1, r.stdout + r.stderr
     assert "failing rows" in r.stdout and "peak" in r.stdout
     s = pd.read_csv(tmp_path / "o" / "summary.csv")

@@ -7,6 +7,7 @@ with ``--json``, one JSON object. Bad input prints one line and exits with statu
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import math
 import re
@@ -264,6 +265,7 @@ def cmd_rto(args: argparse.Namespace) -> None:
 SOAK_ROWS: list[Row] = [
     ("indicated_peak_c", "peak indicated brake temperature", "C", ".1f"),
     ("indicated_peak_min", "time of the indicated peak after the stop", "min", ".1f"),
+    ("indicated_peak_btms", "peak BTMS reading (the file's display scale)", "-", ".1f"),
     ("fuse_plug_peak_c", "fuse-plug peak temperature", "C", ".1f"),
     ("fuse_plug_peak_min", "time of the fuse-plug peak after the stop", "min", ".1f"),
     ("fuse_plug_margin_c", "margin to the fuse-plug melt", "C", ".1f"),
@@ -336,14 +338,17 @@ def _plot_rto(h: Any, path: Path, title: str) -> None:
 
 # ----------------------------------------------------------------------------- validate, sweep, report
 def cmd_validate(args: argparse.Namespace) -> None:
-    from brake_model.apps.validate import run_validation
+    from brake_model.apps.validate import run_validation, select_scripts
 
+    scripts = select_scripts(args.only)
     out = out_dir("--out", args.out)
     summary, out = run_validation(out, quick=args.quick, aircraft=args.aircraft,
-                                  progress=sys.stderr.isatty() and not args.no_progress and not args.json)
+                                  progress=sys.stderr.isatty() and not args.no_progress and not args.json,
+                                  scripts=scripts)
     failed = summary[~summary["passed"]]
     if args.json:
         print(json.dumps({"rows": len(summary), "passed": int(summary["passed"].sum()), "quick": args.quick,
+                          "scripts": list(scripts),
                           "report": str(out / "report.html"), "summary_csv": str(out / "summary.csv"),
                           "failed": [f"{r.figure}: {r.item}" for r in failed.itertuples()]}))
     else:
@@ -701,6 +706,9 @@ def _tool_parsers(sub: Any) -> None:
     va.add_argument("--out", default="out/validation", help="output folder (its files are replaced)")
     va.add_argument("--quick", action="store_true",
                     help="fewer full-dynamics runs and a coarse cooling schedule (under a minute instead of a few)")
+    va.add_argument("--only", default=None, metavar="NAMES",
+                    help="run only these figure scripts, comma-separated names or their unique beginnings "
+                         "(table3,fig07); default all")
     va.add_argument("--no-progress", action="store_true", help="no progress bar")
     va.set_defaults(func=cmd_validate)
     sw = _sub(sub, "sweep", "a parameter sweep on Dask (local worker processes or a cluster)", aircraft=False)
@@ -751,12 +759,12 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``brake-model`` console script."""
-    from brake_model.params import track_use
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:       # --help (0) or a refused flag (2, its one line printed)
         return int(exc.code or 0)
+    from brake_model.params import track_use
     try:
         with track_use() as use, warnings.catch_warnings():
             # numpy's overflow warnings would add lines to the one-line contract; a non-finite
@@ -780,5 +788,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
+def run() -> None:
+    """The console script (and ``python -m brake_model``): :func:`main`, then the exit. Every
+    object alive is frozen out of the garbage collector first: the interpreter's collections at
+    shutdown would walk numba's compiler objects for 0.3-0.5 s to free memory the exit frees
+    anyway (the objects are still finalized as usual)."""
+    code = main()
+    gc.freeze()
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

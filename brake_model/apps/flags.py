@@ -163,7 +163,7 @@ def add(parser: Any, name: str, default: Any = None, help: str | None = None,
         parts.append(f"default {shown}")
     value = None if default is None else q.to_si(float(default))
     parser.add_argument(flag_name(name), dest=si_name(name), type=parse(name), default=value, required=required,
-                        help="; ".join(parts), metavar=_METAVAR.get(q.unit, "X"))
+                        help="; ".join(parts).replace("%", "%%"), metavar=_METAVAR.get(q.unit, "X"))  # argparse formats help with %
 
 
 _METAVAR = {"kg": "KG", "ft": "FT", "C": "C", "kt": "KT", "KCAS": "KCAS", "KIAS": "KIAS", "%": "PCT", "m/s": "MPS",

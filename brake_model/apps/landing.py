@@ -16,8 +16,9 @@ from brake_model.laws import atmosphere
 from brake_model.params import AircraftParameters
 from brake_model.scenarios import landing_procedure
 from brake_model.units import FT_LBF, KT, ZERO_C
+from brake_model.vocabulary import AUTOBRAKE_SETTINGS
 
-BRAKINGS = ("max-manual", "autobrake-1", "autobrake-2", "autobrake-3", "autobrake-max", "rto-max-manual")
+BRAKINGS = ("max-manual", *(f"autobrake-{k}" for k in AUTOBRAKE_SETTINGS), "rto-max-manual")
 MFTLB = 1e6 * FT_LBF        #: million ft-lb [J], the unit of the brake cooling schedules
 
 
@@ -49,18 +50,25 @@ def _config(ac: AircraftParameters, x: Landing, oat: float) -> Any:
     from brake_model.solvers.stop_model import DynamicConfig, Reverse
     proc = landing_procedure()
     rto = x.braking == "rto-max-manual"
-    decel = None
-    if x.braking.startswith("autobrake-"):
-        ac.require("autobrake")
-        decel = ac.autobrake.target(x.braking.split("-", 1)[1])      # type: ignore[union-attr]
+    decel, low = _autobrake_targets(ac, x)
     reverse = Reverse(proc.delay_reverse, proc.reverse_cancel_speed, proc.cancel_band) if x.reverse else None
     temp = oat if x.brake_temp is None else x.brake_temp
     # the stop is adiabatic (alpha 0): the heat leaves in the soak that follows it
     return DynamicConfig(initial_temp=temp, ambient=oat, alpha=0.0, cooling="constant",
-                         braking="autobrake" if decel is not None else "max-manual", decel=decel,
+                         braking="autobrake" if decel is not None else "max-manual", decel=decel, decel_low_speed=low,
                          pedal_time=proc.pedal_time, surface=x.surface, wear=x.wear, thrust="all-idle",
                          spool_down=rto, reverse=reverse, pressure_altitude=x.pressure_altitude, oat=oat,
                          headwind=x.headwind, slope=x.slope, t_max=300.0)
+
+
+def _autobrake_targets(ac: AircraftParameters, x: Landing) -> tuple[float | None, tuple[float, float, float] | None]:
+    """An autobrake landing's deceleration target [m/s^2] and, when its setting has one, the
+    low-speed target with its switch speed and blend (autobrake_target); (None, None) otherwise."""
+    if not x.braking.startswith("autobrake-"):
+        return None, None
+    ac.require("autobrake")
+    target, low, v_sw, blend = ac.autobrake.schedule(x.braking.split("-", 1)[1])      # type: ignore[union-attr]
+    return target, (None if low == target else (low, v_sw, blend))
 
 
 def ground_speed(x: Landing, oat: float) -> float:
@@ -94,12 +102,10 @@ def run_jsbsim(ac: AircraftParameters, x: Landing) -> dict[str, Any]:
     if x.braking == "rto-max-manual":
         cond = RtoConditions(v1=x.touchdown_cas, start_speed=x.touchdown_cas - 0.5 * KT, **common)
     else:
-        decel = None
-        if x.braking.startswith("autobrake-"):
-            ac.require("autobrake")
-            decel = ac.autobrake.target(x.braking.split("-", 1)[1])      # type: ignore[union-attr]
+        decel, low = _autobrake_targets(ac, x)
         cond = RtoConditions(v1=x.touchdown_cas, start_speed=x.touchdown_cas, landing=True,
                              braking="decel-target" if decel is not None else "max-manual", decel=decel,
+                             decel_low_speed=low,
                              procedure=_host_procedure(), **common)
     res = run_rto(ac, cond)
     s = res.summary

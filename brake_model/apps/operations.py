@@ -12,6 +12,7 @@ from typing import Any
 
 from brake_model.apps import flags
 from brake_model.errors import ParameterError
+from brake_model.vocabulary import AUTOBRAKE_SETTINGS
 
 
 def add_parsers(sub: Any, make: Any, soak_flag: Any) -> None:
@@ -22,8 +23,9 @@ def add_parsers(sub: Any, make: Any, soak_flag: Any) -> None:
     flags.add(ld, "mass_kg", required=True)
     flags.add(ld, "touchdown_kias", required=True)
     g = ld.add_mutually_exclusive_group()
-    g.add_argument("--autobrake", choices=("1", "2", "3", "max"), default=None,
-                   help="autobrake setting (its deceleration target from the parameter file)")
+    g.add_argument("--autobrake", choices=AUTOBRAKE_SETTINGS, default=None,
+                   help="autobrake setting: Boeing's 1, 2, 3, max or Airbus' lo, med, those the parameter file "
+                        "gives (their deceleration targets)")
     g.add_argument("--max-manual", action="store_true", help="maximum manual braking (the default)")
     ld.add_argument("--reverse-thrust", action=argparse.BooleanOptionalAction, default=False,
                     help="reversers of every engine at the detent down to the cancel speed")
@@ -60,7 +62,7 @@ def cmd_landing(args: argparse.Namespace) -> None:
     ac = load_aircraft(args.aircraft)
     if args.autobrake:
         ab = ac.autobrake
-        have = [k for k in ("1", "2", "3", "max") if ab is not None and getattr(ab, f"decel_{k}") is not None]
+        have = list(ab.settings()) if ab is not None else []
         if args.autobrake not in have:
             raise ParameterError("--autobrake", args.autobrake, "-", ", ".join(have) if have else
                                  "no setting: give --max-manual", f"{ac.label}'s file gives the decelerations of these")

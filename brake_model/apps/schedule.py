@@ -28,8 +28,10 @@ from brake_model.solvers import heat_soak as hs
 from brake_model.units import G0, KT, ZERO_C
 
 #: the adjusted-energy rows: (reverse, braking)
+#: the adjusted-energy rows, strongest braking first: Boeing's autobrake settings, then Airbus'
 EVENTS = tuple((rev, b) for rev in (False, True) for b in ("rto-max-manual", "max-manual", "autobrake-max",
-                                                          "autobrake-3", "autobrake-2", "autobrake-1"))
+                                                          "autobrake-3", "autobrake-2", "autobrake-1",
+                                                          "autobrake-med", "autobrake-lo"))
 MILE = 1609.344      #: statute mile [m]
 
 
@@ -126,7 +128,8 @@ def _air(cas: float, pressure_altitude: float, oat: float) -> tuple[float, float
 def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_min: float | None) -> dict:
     """Cooling time [min] after an event of each energy: on the ground, gear down in flight (from
     right after the event), on the ground with the brake fans (when the airplane has them); the
-    indicated temperature when the ground wait ends. None at and above the fuse-plug melt energy
+    indicated temperature when the ground wait ends, its peak in that wait and the BTMS reading of
+    the peak (None without a display scale). None at and above the fuse-plug melt energy
     (the melt zone has no cooling time: clear the runway, stay away from the gear)."""
     net = hs.network(ac)
     target = ac.airplane.mbe_reference_brake_temp
@@ -141,7 +144,8 @@ def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_min: float | Non
               "inflight_gear_down": [hs.Phase(g.soak_time, tas, rho, gd_oat, "gear down in flight")]}
     if net.fan_speed is not None:
         phases["fans"] = [hs.Phase(g.soak_time, net.fan_speed, float(atmosphere.density(0.0, start)), start, "fans")]
-    out: dict[str, list] = {"energy": [e / MFTLB for e in g.cooling_energy], "indicated_temp_c": []}
+    out: dict[str, list] = {"energy": [e / MFTLB for e in g.cooling_energy], "indicated_temp_c": [],
+                            "indicated_peak_c": [], "btms_peak": []}
     for key in phases:
         out[f"{key}_min"] = []
     for e in g.cooling_energy:
@@ -156,8 +160,13 @@ def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_min: float | Non
             out[f"{key}_min"].append(None if t is None else t / 60.0)
             if key == "ground":
                 out["indicated_temp_c"].append(None if t is None else s.at(hs.I, t) - ZERO_C)
+                peak = float(s.temps[hs.I].max())
+                out["indicated_peak_c"].append(peak - ZERO_C)
+                out["btms_peak"].append(ac.wheel_thermal.btms(peak))  # type: ignore[union-attr]
         if melts:
             out["indicated_temp_c"].append(None)
+            out["indicated_peak_c"].append(None)
+            out["btms_peak"].append(None)
     return out
 
 

@@ -17,7 +17,7 @@ import pandas as pd
 
 from brake_model.paper import stop_thermal as thermal
 from brake_model._checks import check
-from brake_model.paper.analytic import cooled_temperature_for, cooling_time_for, energy_budget, oxidation_margin, vmbe_for
+from brake_model.paper.analytic import cooling_curve_for, cooling_time_for, energy_budget, oxidation_margin, vmbe_for
 from brake_model.errors import ParameterError
 from brake_model.params import AircraftParameters
 from brake_model.solvers.heat_soak import after_stop
@@ -85,7 +85,8 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
         nonlocal T, t
         # the brakes get ``share`` of the energy: equivalent to a heat capacity cap / share in (C11)
         if hs.material == "carbon":
-            s: Any = thermal.enthalpy_decel_stop(mass, v0, decel, lambda T_: hs.heat_capacity(x.wear, T_) / share,
+            cap = hs.capacity_law(x.wear)
+            s: Any = thermal.enthalpy_decel_stop(mass, v0, decel, lambda T_: cap(T_) / share,
                                                  area, x.h_braking, T, x.ambient, k)
         else:
             s = thermal.constant_decel_stop(mass, v0, decel, hs.heat_capacity(x.wear) / share, area, x.h_braking, T,
@@ -99,10 +100,10 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
 
     def cool(event: str, duration: float, h: float) -> None:
         nonlocal T, t
-        for tt in np.linspace(0.0, duration, 30)[1:]:
-            rows.append({"time_s": t + tt, "event": event,
-                         "brake_temp_c": cooled_temperature_for(ac, h, x.wear, T, x.ambient, tt) - ZERO_C})
-        T = cooled_temperature_for(ac, h, x.wear, T, x.ambient, duration)
+        times = np.linspace(0.0, duration, 30)[1:]
+        temps = cooling_curve_for(ac, h, x.wear, T, x.ambient, times)
+        rows.extend({"time_s": t + tt, "event": event, "brake_temp_c": TT - ZERO_C} for tt, TT in zip(times, temps))
+        T = float(temps[-1])
         t += duration
 
     record("start")

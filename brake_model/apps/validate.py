@@ -26,6 +26,7 @@ from typing import Any, Callable
 import numpy as np
 import pandas as pd
 
+from brake_model.errors import ParameterError
 from brake_model.params import AircraftParameters, load_aircraft
 
 SCRIPTS = ("fig04_vmbe", "fig05_afm_comparison", "fig06_wind_slope", "fig07_new_brakes", "fig08_worn_brakes",
@@ -123,16 +124,32 @@ SUMMARY_COLUMNS = ["item", "paper_value", "model_value", "unit", "rel_error", "t
                    "note"]
 
 
-def run_validation(out: Path, quick: bool = False, aircraft: str = "B737-400", progress: bool = True) -> tuple[
-        pd.DataFrame, Path]:
-    """Run every figure script; write figures, summary.csv, report.md and report.html into ``out``."""
+def select_scripts(spec: str | None) -> tuple[str, ...]:
+    """The figure scripts named by ``--only`` (comma-separated names, or unique beginnings of names
+    such as ``table3,fig07``), in the order of :data:`SCRIPTS`; all of them for None."""
+    if spec is None:
+        return SCRIPTS
+    chosen: set[str] = set()
+    for part in (p.strip() for p in spec.split(",")):
+        hits = [s for s in SCRIPTS if s == part] or [s for s in SCRIPTS if part and s.startswith(part)]
+        if len(hits) != 1:
+            raise ParameterError("--only", spec, "-", "comma-separated names of figure scripts, each one of "
+                                 + ", ".join(SCRIPTS) + " (or a unique beginning of one)")
+        chosen.add(hits[0])
+    return tuple(s for s in SCRIPTS if s in chosen)
+
+
+def run_validation(out: Path, quick: bool = False, aircraft: str = "B737-400", progress: bool = True,
+                   scripts: tuple[str, ...] = SCRIPTS) -> tuple[pd.DataFrame, Path]:
+    """Run the figure scripts (default every one); write their figures, summary.csv, report.md and
+    report.html into ``out``."""
     out.mkdir(parents=True, exist_ok=True)
     ctx = Context(aircraft=aircraft, quick=quick)
     rows: list[dict[str, Any]] = []
     sections: list[tuple[str, str, Path, str, pd.DataFrame]] = []
-    bar = _progress(len(SCRIPTS), progress)
+    bar = _progress(len(scripts), progress)
     t0 = time.perf_counter()
-    for name in SCRIPTS:
+    for name in scripts:
         if bar is not None:
             bar.set_description(name)
         mod = load_script(name)

@@ -17,7 +17,7 @@ import numpy as np
 from brake_model._jit import jitable
 from brake_model.components.base import Component, StateVar
 from brake_model.laws.tire_friction import slip
-from brake_model.laws.actuation import autobrake_integral_rate, autobrake_raw_command
+from brake_model.laws.actuation import autobrake_integral_rate, autobrake_raw_command, autobrake_target
 from brake_model.components.brake import Actuator, FrictionPair
 from brake_model.components.plant import AirplaneMotion, GroundLoads
 from brake_model.components.wheel import Wheel
@@ -63,9 +63,16 @@ class Autobrake(Component):
 
     def __init__(self, name: str, target: float, loads: GroundLoads, brakes: list[FrictionPair],
                  wheels: list[Wheel], stacks: list[Component], p_max: float, ki: float,
-                 tracking_time: float, t_on: float = 0.0) -> None:
+                 tracking_time: float, t_on: float = 0.0,
+                 low_speed: tuple[float, float, float] | None = None) -> None:
         super().__init__(name)
         self.target = self.param("target", target, "m/s^2", lo=0.0, lo_open=True, hi=15.0)
+        # below a switch speed another target (autobrake_target): (target [m/s^2], speed, blend [m/s])
+        low, v_sw, blend = low_speed if low_speed is not None else (target, 0.0, 1.0)
+        self.low_target = self.param("low_speed_target", low, "m/s^2", lo=0.0, lo_open=True, hi=15.0)
+        self.switch_speed = self.param("switch_speed", v_sw, "m/s", lo=0.0)
+        self.blend = self.param("switch_blend", blend, "m/s", lo=0.0, lo_open=True)
+        self.a_t = self.target
         self.ki = self.param("ki", ki, "Pa/(m/s^2)/s", lo=0.0)
         self.t_track = self.param("tracking_time", tracking_time, "s", lo=0.0, lo_open=True)
         self.t_on = t_on
@@ -80,8 +87,8 @@ class Autobrake(Component):
         self.windup = 0.0          # mean (p_cmd - p_raw) [Pa]
         m = loads.M
         r = sum(w.count * w.R for w in wheels) / loads.n
-        # total brake torque that decelerates airplane and wheels at the target, per real brake
-        self.torque_ff = r * (m + loads.I_over_R2) * self.target / loads.n
+        # total brake torque that decelerates airplane and wheels at 1 m/s^2, per real brake
+        self.torque_ff_per_target = r * (m + loads.I_over_R2) / loads.n
         self.tau_f = sum(w.count * w.tau_f for w in wheels) / loads.n
 
     def outputs(self, t, y):
@@ -92,9 +99,11 @@ class Autobrake(Component):
         integ = y[self.offset]
         out = []
         windup = 0.0
+        self.a_t = autobrake_target(self.loads.motion.v, self.target, self.low_target, self.switch_speed, self.blend)
+        torque_ff = self.torque_ff_per_target * self.a_t
         for b, port in zip(self.brakes, self.stack_ports):
             mu = max(b.friction_mu(port.T), 1e-3)
-            p = autobrake_raw_command(self.torque_ff, self.tau_f, b.torque_capacity(1.0, mu), integ)
+            p = autobrake_raw_command(torque_ff, self.tau_f, b.torque_capacity(1.0, mu), integ)
             p_sat = min(max(p, 0.0), self.p_max)
             windup += p_sat - p
             out.append(p_sat)
@@ -104,7 +113,7 @@ class Autobrake(Component):
     def derivatives(self, t, y, dydt):
         if t < self.t_on:
             return
-        dydt[self.offset] = autobrake_integral_rate(self.ki, self.target, self.loads.accel, self.windup, self.t_track)
+        dydt[self.offset] = autobrake_integral_rate(self.ki, self.a_t, self.loads.accel, self.windup, self.t_track)
 
 
 class AutobrakeDemand:

@@ -40,7 +40,7 @@ from brake_model._checks import check, check_choice
 from brake_model._quiet import QuietStdout
 from brake_model.errors import BrakeModelError, DataFileError, ParameterError, SolverError
 from brake_model.laws import atmosphere
-from brake_model.laws.actuation import autobrake_integral_rate, autobrake_raw_command, ramp_command
+from brake_model.laws.actuation import autobrake_integral_rate, autobrake_raw_command, autobrake_target, ramp_command
 from brake_model.laws.brake_friction import brake_torque, clamping_force, coulomb_torque
 from brake_model.laws.ground_roll import free_rolling_tire_force
 from brake_model.paper.analytic import oxidation_margin
@@ -124,6 +124,8 @@ class RtoConditions:
     hold: bool = True
     landing: bool = False
     decel: float | None = None
+    #: (target [m/s^2], switch speed, blend [m/s]): another target below a ground speed (the 737's MAX)
+    decel_low_speed: tuple[float, float, float] | None = None
 
 
 @dataclass
@@ -612,11 +614,12 @@ class _Autobrake:
     integral advanced by explicit Euler at the host's step from the measured deceleration (the
     ground speed's change over the step), the friction at the hottest brake's temperature."""
 
-    def __init__(self, target: float, gains: Any, unit: np.ndarray, mass: float, brakes: int, v0: float,
-                 temp_of: Any) -> None:
+    def __init__(self, target: float, low_speed: tuple[float, float, float] | None, gains: Any, unit: np.ndarray,
+                 mass: float, brakes: int, v0: float, temp_of: Any) -> None:
         R = unit[bu.U_R]
         self.U, self.target, self.gains, self.temp_of = unit, target, gains, temp_of
-        self.torque_ff = R * (mass + brakes * unit[bu.U_I] / (R * R)) * target / brakes
+        self.low = low_speed if low_speed is not None else (target, 0.0, 1.0)
+        self.torque_ff_per_target = R * (mass + brakes * unit[bu.U_I] / (R * R)) / brakes
         self.integral, self.v_prev, self.dt = 0.0, v0, 1.0 / HZ
 
     def command(self, vg: float) -> float:
@@ -626,9 +629,10 @@ class _Autobrake:
         self.v_prev = vg
         mu = max(bu.unit_brake_mu(U, 0, self.temp_of()), 1e-3)
         per_pa = brake_torque(mu, U[bu.U_RB], clamping_force(1.0, U[bu.U_AP]), U[bu.U_ROTORS])
-        raw = autobrake_raw_command(self.torque_ff, U[bu.U_TAUF], per_pa, self.integral)
+        a_t = autobrake_target(vg, self.target, *self.low)
+        raw = autobrake_raw_command(self.torque_ff_per_target * a_t, U[bu.U_TAUF], per_pa, self.integral)
         p = min(max(raw, 0.0), U[bu.U_PMAX])
-        self.integral += self.dt * autobrake_integral_rate(self.gains.integral_gain, self.target, accel, p - raw,
+        self.integral += self.dt * autobrake_integral_rate(self.gains.integral_gain, a_t, accel, p - raw,
                                                            self.gains.tracking_time)
         return p
 
@@ -823,7 +827,8 @@ class JsbsimRto:
         for th in n.throttle:          # takeoff thrust from brake release (or from the start speed); idle landing
             th.set_double_value(0.0 if c.landing else 1.0)
         if c.braking == "decel-target":
-            seq.autobrake = _Autobrake(c.decel, ac.autobrake, gears[0].P, c.mass, ac.airplane.braked_wheels,  # type: ignore
+            seq.autobrake = _Autobrake(c.decel, c.decel_low_speed, ac.autobrake, gears[0].P, c.mass,  # type: ignore
+                                       ac.airplane.braked_wheels,
                                        n.vg.get_double_value() * FT, lambda: float(E[_kernel.E_TMAX]))
         loop = _Loop(fdm, n, seq, S, E, c.history, gears[0].P, layout.wheels_per_contact)
         _kernel.warm_up()

@@ -84,3 +84,24 @@ def autobrake_integral_rate(gain: float, target: float, accel: float, windup: fl
     tracking_time T_t [s] (> 0). Returns dI/dt [Pa/s]; continuous where the command saturates.
     """
     return gain * (target + accel) + windup / tracking_time
+
+
+@law
+def autobrake_target(speed: float, target: float, low_speed_target: float, switch_speed: float,
+                     blend: float) -> float:
+    """The autobrake's deceleration target at a ground speed: a setting that changes its target
+    below a speed (the 737's MAX, 14 ft/s^2 above 80 kt and 12 below), blended linearly over
+    +-blend about the switch so that the integrators see a continuous right-hand side:
+
+    a_t(V) = a_lo + (a_hi - a_lo) clip((V - V_sw + b) / (2 b), 0, 1)
+
+    speed V [m/s] (>= 0), target a_hi above the switch and low_speed_target a_lo below it
+    [m/s^2] (> 0; equal for a setting with one target), switch_speed V_sw [m/s], blend b [m/s]
+    (> 0). Returns a_t [m/s^2].
+    """
+    x = (speed - switch_speed + blend) / (2.0 * blend)
+    if x <= 0.0:
+        return low_speed_target
+    if x >= 1.0:
+        return target
+    return low_speed_target + (target - low_speed_target) * x

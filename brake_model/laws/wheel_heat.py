@@ -52,3 +52,20 @@ def lag_rate(driving_temp: float, temp: float, time_constant: float) -> float:
     decides what the flight deck shows); valid while the body takes a negligible share of the heat.
     """
     return (driving_temp - temp) / time_constant
+
+
+@law
+def btms_reading(indicated_temp: float, scale_low: float, scale_high: float, reading_max: float) -> float:
+    """The reading of a BTMS-style brake temperature display (Boeing's 0-9 scale): linear in the
+    indicated temperature between the scale's ends, clipped to the display's range,
+
+    B = clip(B_max (T_I - T_lo) / (T_hi - T_lo), 0, B_max)
+
+    indicated_temp T_I, scale_low T_lo and scale_high T_hi [K] (T_lo < T_hi) the temperatures read
+    0 and B_max, reading_max B_max [-] (> 0). Returns B [-]. The 757's published scale is 0 to 9
+    over 100 to 650 C (757 technical notes, "Brake Units"); linear between its ends is assumed.
+    """
+    b = reading_max * (indicated_temp - scale_low) / (scale_high - scale_low)
+    if b < 0.0:
+        return 0.0
+    return b if b < reading_max else reading_max

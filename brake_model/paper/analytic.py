@@ -160,7 +160,7 @@ def stop_for(ac: AircraftParameters, mass: float, v0: float, decel: float = 5.6,
     area = hs.area(wear)
     if hs.material == "carbon":     # the enthalpy form: c varies with temperature
         cap = hs.heat_capacity(wear, initial_temp)
-        stop: Any = thermal.enthalpy_decel_stop(m, v0, decel, lambda T: hs.heat_capacity(wear, T), area, alpha,
+        stop: Any = thermal.enthalpy_decel_stop(m, v0, decel, hs.capacity_law(wear), area, alpha,
                                                 initial_temp, ambient, ac.airplane.k, slope)
     else:
         cap = hs.heat_capacity(wear)
@@ -214,7 +214,7 @@ def cooling_time_for(ac: AircraftParameters, alpha: float, wear: float, temp_fro
     assert hs is not None
     if hs.material == "carbon":
         return thermal.enthalpy_cooling_time(temp_from, temp_to, ambient, alpha, hs.area(wear),
-                                             lambda T: hs.heat_capacity(wear, T))
+                                             hs.capacity_law(wear))
     return float(thermal.cooling_time(temp_from, temp_to, ambient, decay_constant_for(ac, alpha, wear)))
 
 
@@ -227,8 +227,26 @@ def cooled_temperature_for(ac: AircraftParameters, alpha: float, wear: float, te
     assert hs is not None
     if hs.material == "carbon":
         return thermal.enthalpy_cooling(temp0, ambient, duration, alpha, hs.area(wear),
-                                        lambda T: hs.heat_capacity(wear, T))
+                                        hs.capacity_law(wear))
     return float(thermal.cooling_temperature(duration, temp0, ambient, decay_constant_for(ac, alpha, wear)))
+
+
+def cooling_curve_for(ac: AircraftParameters, alpha: float, wear: float, temp0: float, ambient: float,
+                      times: np.ndarray) -> np.ndarray:
+    """The heat stack's temperatures [K] at ``times`` [s] (ascending, >= 0) of one cooling from
+    ``temp0``: :func:`cooled_temperature_for` at every time, the carbon stack's integrated once
+    (its last value is exactly cooled_temperature_for at the last time)."""
+    ac.require("heat_stack")
+    hs = ac.heat_stack
+    assert hs is not None
+    times = np.asarray(times, dtype=float)
+    if hs.material == "carbon":
+        if times[-1] <= 0.0:
+            return np.full(times.shape, temp0)
+        ts, temps = thermal.enthalpy_cooling_curve(temp0, ambient, float(times[-1]), alpha, hs.area(wear),
+                                                   hs.capacity_law(wear))
+        return np.interp(times, ts, temps)
+    return np.asarray(thermal.cooling_temperature(times, temp0, ambient, decay_constant_for(ac, alpha, wear)))
 
 
 def oxidation_margin(ac: AircraftParameters, peak_temp: float) -> float | None:

@@ -367,8 +367,14 @@ def enthalpy_cooling(temp0: float, ambient: float, duration: float, alpha: float
     ``capacity_of(T)`` [J/K] varying): M c(T) dT/dt = -alpha A (T - T_inf)."""
     if duration <= 0.0:
         return temp0
-    _, temps = _rk4(lambda t, T: -alpha * area * (T - ambient) / capacity_of(T), temp0, duration, steps)
-    return float(temps[-1])
+    return float(enthalpy_cooling_curve(temp0, ambient, duration, alpha, area, capacity_of, steps)[1][-1])
+
+
+def enthalpy_cooling_curve(temp0: float, ambient: float, duration: float, alpha: float, area: float, capacity_of,
+                           steps: int = 400) -> tuple[np.ndarray, np.ndarray]:
+    """The cooling of :func:`enthalpy_cooling` as a curve: times [s] (``steps`` + 1 from 0 to
+    ``duration``) and temperatures [K]."""
+    return _rk4(lambda t, T: -alpha * area * (T - ambient) / capacity_of(T), temp0, duration, steps)
 
 
 def enthalpy_cooling_time(temp_from: float, temp_to: float, ambient: float, alpha: float, area: float, capacity_of,

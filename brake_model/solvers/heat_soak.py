@@ -321,7 +321,7 @@ def melting_energy(ac: AircraftParameters, start_temp: float, oat: float, pressu
 
 
 SOAK_FIELDS = ("fuse_plug_peak_c", "fuse_plug_peak_min", "fuse_plug_melt_c", "fuse_plug_margin_c", "fuse_plug_melts",
-               "fuse_plug_melt_min", "indicated_peak_c", "indicated_peak_min", "indicated_at_stop_c",
+               "fuse_plug_melt_min", "indicated_peak_c", "indicated_peak_min", "indicated_peak_btms", "indicated_at_stop_c",
                "fuse_plug_lowest_melting_energy_j", "fuse_plug_margin_j")
 
 
@@ -348,6 +348,7 @@ def after_stop(ac: AircraftParameters, energy: float, start_temp: float, oat: fl
                  [ground_phase(duration, oat, pressure_altitude)], to_peak=not history)
         out.update(describe(s))
         out["indicated_at_stop_c"] = float(s.temps[I, 0]) - ZERO_C
+        out["indicated_peak_btms"] = ac.wheel_thermal.btms(float(s.temps[I].max()))
         if history:
             out["soak_history"] = soak_table(s)
     return out

@@ -24,7 +24,8 @@ import numpy as np
 
 from brake_model._jit import jitable, kernel
 from brake_model.components.brake import CommandSchedule
-from brake_model.laws.actuation import actuator_rate, autobrake_integral_rate, autobrake_raw_command, ramp_command
+from brake_model.laws.actuation import (actuator_rate, autobrake_integral_rate, autobrake_raw_command, autobrake_target,
+                                        ramp_command)
 from brake_model.laws.brake_friction import brake_torque, clamping_force, coulomb_torque
 from brake_model.solvers.brake_unit import unit_brake_mu, unit_stack_capacity
 from brake_model.laws.ground_roll import (aero_force, main_gear_load, main_gear_load_braking, rolling_resistance,
@@ -43,7 +44,7 @@ from brake_model.solvers.brake_unit import (COOLING_CONSTANT, NU, U_AP, U_ALPHA,
 (K_NW, K_IX, K_IV, K_IBOOKS, K_IAB, K_M, K_S, K_RHO, K_HW, K_PHI, K_CL, K_CD, K_CLSP, K_CDSP, K_SPON, K_SPTS,
  K_THRUST, K_MUR, K_WB, K_D1, K_H, K_AERO, K_VEPS, K_RIGID, K_NREAL, K_IR2, K_AB, K_ABTARGET, K_ABKI, K_ABTON,
  K_ABFF, K_ABTAUF, K_ABPMAX, K_ABTT, K_TINF, K_THRUST_TO, K_TSPOOL,
- K_REVMAX, K_REVIDLE, K_REVT0, K_REVSPOOL, K_REVCANCEL, K_REVBAND, NK) = range(44)
+ K_REVMAX, K_REVIDLE, K_REVT0, K_REVSPOOL, K_REVCANCEL, K_REVBAND, K_ABLOW, K_ABVSW, K_ABBLEND, NK) = range(47)
 # the wiring of a wheel group, after its brake-unit layout
 G_COUNT, G_IW, G_IP, G_IT, G_NODES, G_CAP, G_COND, G_ICAP, NGW = range(NU, NU + 9)
 NG = NU + (NGW - NU)          #: entries per wheel group
@@ -100,7 +101,8 @@ def _unit(t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray, i: int, v: fl
         if t >= P[K_ABTON]:
             mu_ab = mub if mub > 1e-3 else 1e-3
             per_pa = brake_torque(mu_ab, P[b + U_RB], clamping_force(1.0, P[b + U_AP]), P[b + U_ROTORS])
-            raw = autobrake_raw_command(P[K_ABFF], P[K_ABTAUF], per_pa, integ)
+            a_t = autobrake_target(v, P[K_ABTARGET], P[K_ABLOW], P[K_ABVSW], P[K_ABBLEND])
+            raw = autobrake_raw_command(P[K_ABFF] * a_t, P[K_ABTAUF], per_pa, integ)
             d = min(max(raw, 0.0), P[K_ABPMAX])
             windup = d - raw
         else:
@@ -254,7 +256,8 @@ def _evaluate(t: float, y: np.ndarray, P: np.ndarray, SEG: np.ndarray, dydt: np.
     if ab:
         ia = int(P[K_IAB])
         if t >= P[K_ABTON]:
-            dydt[ia] = autobrake_integral_rate(P[K_ABKI], P[K_ABTARGET], accel, windup / nw, P[K_ABTT])
+            a_t = autobrake_target(v, P[K_ABTARGET], P[K_ABLOW], P[K_ABVSW], P[K_ABBLEND])
+            dydt[ia] = autobrake_integral_rate(P[K_ABKI], a_t, accel, windup / nw, P[K_ABTT])
         else:
             dydt[ia] = 0.0
 
@@ -310,7 +313,8 @@ def pack(model: Any) -> np.ndarray:
     ab = model.autobrake
     if ab is not None:
         P[K_AB], P[K_ABTARGET], P[K_ABKI], P[K_ABTON] = 1.0, ab.target, ab.ki, ab.t_on
-        P[K_ABFF], P[K_ABTAUF], P[K_ABPMAX], P[K_ABTT] = ab.torque_ff, ab.tau_f, ab.p_max, ab.t_track
+        P[K_ABFF], P[K_ABTAUF], P[K_ABPMAX], P[K_ABTT] = ab.torque_ff_per_target, ab.tau_f, ab.p_max, ab.t_track
+        P[K_ABLOW], P[K_ABVSW], P[K_ABBLEND] = ab.low_target, ab.switch_speed, ab.blend
     caps: list[float] = []
     base_caps = NK + NG * n
     for i, (w, act, st) in enumerate(zip(model.wheels, model.actuators, model.stacks)):

@@ -64,7 +64,8 @@ class DynamicConfig:
     ambient : enclosure (air) temperature of the brake cooling [K]
     alpha : combined convection + radiation coefficient [W/(m^2 K)] (cooling "constant")
     braking : "max-manual" (full pedal over ``pedal_time`` [s]) or "autobrake" (target ``decel``
-              [m/s^2], which only this mode uses)
+              [m/s^2], which only this mode uses; ``decel_low_speed`` = (target [m/s^2], switch
+              speed, blend [m/s]) another target below a ground speed, as the 737's MAX has)
     thermal : "lumped" (C4) or "1d" (conduction through the disc thickness, ``nodes`` nodes)
     cooling : "constant" (``alpha``, as in the paper) or "correlation" (disc correlation C7 with
               the speed plus radiation; the parameter set's [cooling] data)
@@ -88,6 +89,7 @@ class DynamicConfig:
     alpha: float | None = None
     braking: str = "max-manual"
     decel: float | None = None
+    decel_low_speed: tuple[float, float, float] | None = None
     anti_skid: bool = True
     surface: str = "dry"
     thermal: str = "lumped"
@@ -157,6 +159,8 @@ class DynamicConfig:
         out = []
         if self.braking != "autobrake" and self.decel is not None:
             out.append("decel (only the autobrake uses it)")
+        if self.braking != "autobrake" and self.decel_low_speed is not None:
+            out.append("decel_low_speed (only the autobrake uses it)")
         if self.cooling != "constant" and self.alpha is not None:
             out.append("alpha (the correlation cooling computes its own)")
         return out
@@ -350,7 +354,7 @@ def _commands(ac: AircraftParameters, cfg: DynamicConfig, U: np.ndarray, loads: 
         gains = ac.autobrake
         assert gains is not None and cfg.decel is not None
         autobrake = Autobrake("autobrake", cfg.decel, loads, brakes, wheels, stacks, p_max, gains.integral_gain,
-                              gains.tracking_time)
+                              gains.tracking_time, low_speed=cfg.decel_low_speed)
         for i, actuator in enumerate(acts):
             actuator.demand = AutobrakeDemand(autobrake, i)
             actuator.depends_on = (autobrake,)
