@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = ["BrakeModelError", "ParameterError", "DataFileError", "SolverError"]
+__all__ = ["BrakeModelError", "ParameterError", "DataFileError", "SolverError", "LiftOffError"]
 
 
 class BrakeModelError(Exception):
@@ -50,6 +50,11 @@ class SolverError(BrakeModelError, RuntimeError):
         if time_s is not None:
             message = f"{message} (at t = {time_s:.4g} s)"
         super().__init__(message)
+
+
+class LiftOffError(SolverError):
+    """The lift carries the airplane at the speed asked for: no ground roll there (the host cannot
+    trim it on its gear, or its mains unloaded before V1)."""
 
 
 def _fmt(value: Any) -> str:

@@ -877,6 +877,9 @@ def _check_btms(path: Path, vals: dict[str, Any]) -> None:
         raise DataFileError(f"{path}: wheel_thermal.btms_scale_low_c must be below btms_scale_high_c")
 
 
+#: the rules between a section's fields
+_SECTION_CHECKS = {"friction": _check_friction, "autobrake": _check_autobrake, "wheel_thermal": _check_btms}
+
 #: the sections that are one flat table each, and their classes
 _SIMPLE_SECTIONS = {"friction": Friction, "wheel": Wheel, "actuator": Actuator, "anti_skid": AntiSkid,
                     "autobrake": AutobrakeGains, "cooling": Cooling, "aero": Aero, "engines": Engines,
@@ -930,12 +933,8 @@ def parse_aircraft(raw: dict[str, Any], path: Path, variant: str | None = None) 
     for name, cls in _SIMPLE_SECTIONS.items():
         if name in raw:
             vals = _parse_section(path, name, raw[name], _SECTIONS[name], given)
-            if name == "friction":
-                _check_friction(path, vals)
-            if name == "autobrake":
-                _check_autobrake(path, vals)
-            if name == "wheel_thermal":
-                _check_btms(path, vals)
+            if name in _SECTION_CHECKS:
+                _SECTION_CHECKS[name](path, vals)
             kw[name] = cls(**vals)
     if "tire" in raw:
         t = dict(raw["tire"]) if isinstance(raw["tire"], dict) else {}

@@ -265,3 +265,36 @@ def test_jsbsim_airbus_autobrake(tmp_path):
                                                   soak=False))
     assert s["energy_balance_rel_error"] < 1e-3
     assert s["mean_decel_mps2"] == pytest.approx(3.0, rel=0.06)
+
+
+def test_wind_rule_stays_in_the_table_and_follows_the_ground_speed(b737, grid):
+    """With an energy that is the ground speed's square (no wind: the CAS at sea level ISA) the rule
+    is one knot per knot of wind, and it asks for no stop faster than the table's fastest (where a
+    light airplane may fly)."""
+    from brake_model.apps.schedule import wind_rule
+    asked = []
+
+    def runner(ac, x):
+        asked.append(x.touchdown_cas)
+        return {"brake_energy_worst_brake_j": 1.0e3 * (x.touchdown_cas - x.headwind) ** 2}
+    r = wind_rule(b737, grid, runner)
+    assert r["headwind_kt_per_kt"] == pytest.approx(1.0, abs=2e-3)
+    assert r["tailwind_kt_per_kt"] == pytest.approx(1.0, abs=2e-3)
+    assert max(asked) <= max(grid.brakes_on_cas) + 1e-9 and min(asked) >= min(grid.brakes_on_cas) - 1e-9
+
+
+def test_a_cell_where_the_airplane_flies_is_empty(b737, grid):
+    """A stop the host cannot hold on its gear (LiftOffError) leaves its cell empty, and the
+    adjusted rows are fitted to the stops that are on the ground in both."""
+    from brake_model.apps.schedule import adjusted_energy, reference_energy
+    from brake_model.errors import LiftOffError
+    fastest = max(grid.brakes_on_cas)
+
+    def runner(ac, x):
+        if x.touchdown_cas >= fastest and x.mass < 50_000.0:
+            raise LiftOffError("the airplane left the ground")
+        return run_point_mass(ac, x)
+    ref = reference_energy(b737, grid, runner)
+    assert ref["values"][0][0][0][-1] is None and ref["values"][-1][0][0][-1] is not None
+    adj = adjusted_energy(b737, grid, ref, runner)
+    assert any(v is not None for v in adj["rows"]["no-reverse/max-manual"])

@@ -19,7 +19,7 @@ from typing import Any, Callable
 import numpy as np
 
 from brake_model.apps.landing import MFTLB, Landing, run_point_mass
-from brake_model.errors import ParameterError
+from brake_model.errors import LiftOffError, ParameterError
 from brake_model.laws import atmosphere
 from brake_model.laws.ground_roll import aero_force, residual_thrust, rolling_resistance
 from brake_model.params import AircraftParameters
@@ -58,14 +58,24 @@ Runner = Callable[[AircraftParameters, Landing], dict[str, Any]]
 
 
 def _energy(run: Runner, ac: AircraftParameters, **kw: Any) -> float:
-    return float(run(ac, Landing(soak=False, **kw))["brake_energy_worst_brake_j"])
+    """The worst brake's energy [J] of one stop; NaN where the airplane would fly at that speed
+    and weight (JSBSim cannot hold it on its gear: a light airplane at the table's fastest speeds,
+    which no takeoff reaches on the ground)."""
+    try:
+        return float(run(ac, Landing(soak=False, **kw))["brake_energy_worst_brake_j"])
+    except LiftOffError:
+        return math.nan
+
+
+def _none(x: float) -> float | None:
+    return None if math.isnan(x) else x
 
 
 def reference_energy(ac: AircraftParameters, g: ScheduleGrid, run: Runner) -> dict:
     """The RTO reference energy per brake [million ft-lb], indexed [mass][oat][altitude][speed]."""
     ms = masses(ac, g)
-    values = [[[[_energy(run, ac, mass=m, touchdown_cas=v, braking="rto-max-manual", pressure_altitude=alt,
-                         oat=oat) / MFTLB for v in g.brakes_on_cas]
+    values = [[[[_none(_energy(run, ac, mass=m, touchdown_cas=v, braking="rto-max-manual", pressure_altitude=alt,
+                               oat=oat) / MFTLB) for v in g.brakes_on_cas]
                 for alt in g.pressure_altitude] for oat in g.oat] for m in ms]
     return {"mass_kg": ms, "oat_c": [t - ZERO_C for t in g.oat], "pressure_altitude_ft": [a / 0.3048 for a in
                                                                                           g.pressure_altitude],
@@ -102,9 +112,10 @@ def adjusted_energy(ac: AircraftParameters, g: ScheduleGrid, ref: dict, run: Run
     cases = [(i, m, s, v, k, alt, oat) for i, m in enumerate(ms) for s, v in enumerate(g.brakes_on_cas)
              for k, alt in enumerate(g.pressure_altitude) for oat in (None, g.oat[j_hot])]
     cols = np.array(g.reference_energy) / MFTLB
-    base = np.array([ref["values"][i][j_hot][k][s] if oat is not None else
+    hot = [ref["values"][i][j_hot][k][s] for i, _, s, _, k, _, _ in cases]
+    base = np.array([(math.nan if hot[n] is None else hot[n]) if oat is not None else
                      _energy(run, ac, mass=m, touchdown_cas=v, braking="rto-max-manual", pressure_altitude=alt) / MFTLB
-                     for i, m, s, v, k, alt, oat in cases])
+                     for n, (i, m, s, v, k, alt, oat) in enumerate(cases)])
     rows: dict[str, list[float | None]] = {}
     scatter: dict[str, float] = {}
     for rev, braking in events(ac):
@@ -113,9 +124,10 @@ def adjusted_energy(ac: AircraftParameters, g: ScheduleGrid, ref: dict, run: Run
         else:
             ev = np.array([_energy(run, ac, mass=m, touchdown_cas=v, braking=braking, reverse=rev,
                                    pressure_altitude=alt, oat=oat) for _, m, _, v, _, alt, oat in cases]) / MFTLB
-        rows[event_name(rev, braking)] = _fit(base, ev, cols)
-        fitted = np.array([np.nan if f is None else f for f in _fit(base, ev, base)])
-        scatter[event_name(rev, braking)] = float(np.nanmax(np.abs(fitted - ev)))
+        ok = ~(np.isnan(base) | np.isnan(ev))          # the stops on the ground in both
+        rows[event_name(rev, braking)] = _fit(base[ok], ev[ok], cols)
+        fitted = np.array([np.nan if f is None else f for f in _fit(base[ok], ev[ok], base[ok])])
+        scatter[event_name(rev, braking)] = float(np.nanmax(np.abs(fitted - ev[ok])))
     return {"reference": [float(c) for c in cols], "rows": rows, "fit_max_deviation_mftlb": scatter}
 
 
@@ -206,17 +218,28 @@ def taxi_energy(ac: AircraftParameters, g: ScheduleGrid) -> dict:
 def wind_rule(ac: AircraftParameters, g: ScheduleGrid, run: Runner) -> dict:
     """How to enter the table with a wind: the change of the brakes-on speed [kt per kt of wind]
     that gives the same energy with no wind, at sea level ISA for three of the schedule's masses
-    and each of its speeds, with 10 kt of headwind and of tailwind (the no-wind energy interpolated
-    between the speed and 12 kt either side of it)."""
+    and each of its speeds, with 10 kt of headwind and of tailwind: the no-wind speed of that
+    energy from the parabola, in the energy's square root, through the no-wind energies at the speed
+    and 12 kt either side of it
+    (at the table's ends, two steps inward: no stop above its fastest speed, where a light airplane
+    may fly)."""
     ms = masses(ac, g)
+    lo, hi = min(g.brakes_on_cas), max(g.brakes_on_cas)
     k: dict[str, list[float]] = {"headwind": [], "tailwind": []}
     for m in (ms[0], ms[len(ms) // 2], ms[-1]):
         for v in g.brakes_on_cas:
-            near = np.array([v - 12 * KT, v, v + 12 * KT])
+            step = 12 * KT
+            centre = min(max(v, lo + step), hi - step) if hi - lo >= 2 * step else v
+            near = np.array([centre - step, centre, centre + step])
             e0 = np.array([_energy(run, ac, mass=m, touchdown_cas=float(u), braking="rto-max-manual") for u in near])
+            # the energy goes nearly as the speed squared: the speed is nearly linear in its root
+            if np.isnan(e0).any():
+                continue                       # the airplane flies at one of them
+            speed_of = np.polynomial.Polynomial.fit(np.sqrt(e0), near, 2)
             for key, w in (("headwind", 10 * KT), ("tailwind", -10 * KT)):
                 e = _energy(run, ac, mass=m, touchdown_cas=v, braking="rto-max-manual", headwind=w)
-                k[key].append((v - float(np.interp(e, e0, near))) / w)
+                if not math.isnan(e):
+                    k[key].append((v - float(speed_of(math.sqrt(e)))) / w)
     kh, kt = float(np.mean(k["headwind"])), float(np.mean(k["tailwind"]))
     return {"headwind_kt_per_kt": kh, "tailwind_kt_per_kt": kt,
             "text": f"enter the table with the brakes-on KIAS less {kh:.2f} x the headwind component, or plus "

@@ -9,7 +9,7 @@ import math
 import time
 from typing import Any, Callable
 
-from brake_model.errors import BrakeModelError, SolverError
+from brake_model.errors import BrakeModelError, LiftOffError, SolverError
 
 
 def _nan_to_none(x: float) -> float | None:
@@ -166,7 +166,7 @@ def _search_v1(ac: Any, x: dict[str, Any], target: float, v1: float) -> tuple:
         try:
             s = run_rto(ac, _rto_conditions(x, v1, v1 - 4 * KT)).summary
         except SolverError as exc:
-            if not any(w in str(exc) for w in ("did not reach V1", "did not stop", "left the ground")):
+            if not (isinstance(exc, LiftOffError) or any(w in str(exc) for w in ("did not reach V1", "did not stop"))):
                 raise
             ceiling = v1
             if lo is not None and ceiling - lo[0] < 0.5 * KT:

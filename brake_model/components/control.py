@@ -58,7 +58,9 @@ class Autobrake(Component):
     command before clipping to [0, p_max]. The right-hand side stays continuous when the command
     saturates (conditional integration would switch dI/dt on and off there, a sliding mode that
     stalls a stiff integrator). Parameters: target a_t [m/s^2], K_i [Pa/(m/s^2)/s], tracking
-    time T_t [s], onset time [s].
+    time T_t [s], onset time [s]; ``low_speed`` = (target [m/s^2], switch speed, blend [m/s]):
+    another target below a ground speed (the 737's MAX), a_t(V) of
+    :func:`brake_model.laws.actuation.autobrake_target`, in the feed-forward and the integral.
     """
 
     def __init__(self, name: str, target: float, loads: GroundLoads, brakes: list[FrictionPair],

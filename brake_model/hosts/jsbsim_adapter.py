@@ -38,7 +38,7 @@ import numpy as np
 
 from brake_model._checks import check, check_choice
 from brake_model._quiet import QuietStdout
-from brake_model.errors import BrakeModelError, DataFileError, ParameterError, SolverError
+from brake_model.errors import BrakeModelError, DataFileError, LiftOffError, ParameterError, SolverError
 from brake_model.laws import atmosphere
 from brake_model.laws.actuation import autobrake_integral_rate, autobrake_raw_command, autobrake_target, ramp_command
 from brake_model.laws.brake_friction import brake_torque, clamping_force, coulomb_torque
@@ -792,7 +792,12 @@ class JsbsimRto:
                                     else layout.spec.flap_command_norm)
         fdm.run_ic()
         fdm.get_propulsion().init_running(-1)
-        fdm.do_trim(2)
+        try:
+            fdm.do_trim(2)          # on the ground: the gear's loads balance the weight less the lift
+        except Exception as exc:    # jsbsim.TrimFailureError (a RuntimeError): no balance on the gear
+            raise LiftOffError(f"JSBSim cannot trim the airplane on its gear at {fdm['ic/vc-kts']:.0f} KCAS and "
+                              f"{c.mass:,.0f} kg (at that speed the lift may carry it: start slower or heavier)"
+                              ) from exc
         if c.headwind:
             fdm["atmosphere/wind-north-fps"] = -c.headwind / FT
 
@@ -1128,7 +1133,7 @@ class _Loop:
         # airborne: the mains unloaded at two renewals in a row (a strut's bounce lasts less)
         off = all(E[i0 + i] < 0.01 * weight for i in range(len(self.setters)))
         if off and self.unloaded:
-            raise SolverError(f"the airplane left the ground at {self.n.vc.get_double_value():.0f} KCAS, before the "
+            raise LiftOffError(f"the airplane left the ground at {self.n.vc.get_double_value():.0f} KCAS, before the "
                               f"rejected takeoff's V1 (no rotation is commanded: the lift exceeded the weight)")
         self.unloaded = off
         for i, (setter, mu) in enumerate(zip(self.setters, self.mu_roll)):
