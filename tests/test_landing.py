@@ -298,3 +298,42 @@ def test_a_cell_where_the_airplane_flies_is_empty(b737, grid):
     assert ref["values"][0][0][0][-1] is None and ref["values"][-1][0][0][-1] is not None
     adj = adjusted_energy(b737, grid, ref, runner)
     assert any(v is not None for v in adj["rows"]["no-reverse/max-manual"])
+
+
+@pytest.mark.jsbsim
+@pytest.mark.slow
+def test_jsbsim_schedule_rows_order(b737):
+    """The adjusted energies through JSBSim (a coarse grid: 2 masses, 3 speeds, sea level, 0 and
+    50 C): every row at or below the RTO row, autobrake 1 <= 2 <= 3 <= MAX, reverse below no
+    reverse for every braking (the order a QRH shows; the point-mass model does not give all of
+    it, see the README)."""
+    from brake_model.apps.landing import run_jsbsim
+    from brake_model.apps.schedule import adjusted_energy, reference_energy
+    g = schedule_grid()
+    g = dataclasses.replace(g, oat=g.oat[::5], pressure_altitude=g.pressure_altitude[:1],
+                            brakes_on_cas=g.brakes_on_cas[1::2], mass_points=2)
+    rows = adjusted_energy(b737, g, reference_energy(b737, g, run_jsbsim), run_jsbsim)["rows"]
+    rto = rows["no-reverse/rto-max-manual"]
+    assert sum(v is not None for v in rto) >= 3
+    for k, ref in enumerate(rto):
+        if ref is None:
+            continue
+        for rev in ("no-reverse", "reverse"):
+            r = {b: rows[f"{rev}/{b}"][k] for b in ("rto-max-manual", "max-manual", "autobrake-max", "autobrake-3",
+                                                     "autobrake-2", "autobrake-1")}
+            for b, v in r.items():
+                assert v is None or v <= ref + 1e-9, (rev, b, k)
+            ab = [r[f"autobrake-{s}"] for s in ("1", "2", "3", "max")]
+            if None not in ab:
+                assert ab == sorted(ab), (rev, k, ab)
+        for b in ("max-manual", "autobrake-max", "autobrake-3", "autobrake-2", "autobrake-1"):
+            yes, no = rows[f"reverse/{b}"][k], rows[f"no-reverse/{b}"][k]
+            if yes is not None and no is not None:
+                assert yes < no, (b, k)
+
+
+def test_schedule_on_workers_is_the_serial_one(b737, grid, schedule):
+    """The stops on two Dask workers give the serial schedule, number for number."""
+    par = build_schedule(b737, grid=grid, workers=2, aircraft="B737-400")
+    for key in ("reference_energy", "adjusted_energy", "cooling", "caution_zone", "fuse_plug_melt_min"):
+        assert par[key] == schedule[key], key

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import html
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -47,9 +48,11 @@ def add_parsers(sub: Any, make: Any, soak_flag: Any) -> None:
               "adjusted energy, cooling times, zones (CSV, PNG, HTML; --json prints it)")
     cs.add_argument("--model", choices=("point-mass", "jsbsim"), default="point-mass",
                     help="the stops through the point-mass model (3 min for the B737-400), or through JSBSim full "
-                         "dynamics (about 15 min)")
+                         "dynamics (about 15 min for the B737-400)")
     cs.add_argument("--out", default=None, help="output folder for the CSV, PNG and HTML files (replaced); "
                     "default out/cooling-schedule/ID")
+    cs.add_argument("--workers", type=int, default=1, help="local worker processes (Dask) for the stops; default 1 "
+                    "(in this process)")
     cs.add_argument("--no-progress", action="store_true", help="no progress bar")
     cs.set_defaults(func=cmd_cooling_schedule)
 
@@ -102,10 +105,15 @@ def cmd_cooling_schedule(args: argparse.Namespace) -> None:
     from brake_model.apps.schedule import build_schedule
     from brake_model.params import load_aircraft
 
+    cores = os.cpu_count() or 1
+    if not 1 <= args.workers <= 4 * cores:
+        raise ParameterError("--workers", args.workers, "-", f"[1, {4 * cores}]", f"4 per core on this machine "
+                             f"({cores} cores)")
     ac = load_aircraft(args.aircraft)
     out = out_dir("--out", args.out or f"out/cooling-schedule/{ac.label.replace(':', '_')}")
     show = sys.stderr.isatty() and not args.no_progress and not args.json
-    sched = build_schedule(ac, args.model, progress=_progress if show else None)
+    sched = build_schedule(ac, args.model, progress=_progress if show else None, workers=args.workers,
+                           aircraft=args.aircraft)
     files = write_schedule(sched, out, ac.display_name)
     if args.json:
         print(json.dumps(sched, allow_nan=False, default=float))

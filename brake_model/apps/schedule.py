@@ -246,33 +246,46 @@ def wind_rule(ac: AircraftParameters, g: ScheduleGrid, run: Runner) -> dict:
                     f"{kt:.2f} x the tailwind component (the energy follows the ground speed)"}
 
 
+def _stop_tables(ac: AircraftParameters, g: ScheduleGrid, run: Runner, adjusted: bool) -> tuple[dict, dict, dict]:
+    """The tables made of stops: the reference energy, the wind rule, the adjusted energy."""
+    ref = reference_energy(ac, g, run)
+    adj = adjusted_energy(ac, g, ref, run) if adjusted else {
+        "reference": [e / MFTLB for e in g.reference_energy], "rows": {}, "fit_max_deviation_mftlb": {}}
+    return ref, wind_rule(ac, g, run), adj
+
+
 def build_schedule(ac: AircraftParameters, model: str = "point-mass", grid: ScheduleGrid | None = None,
                    progress: Callable[[int], Callable[[], None]] | None = None,
-                   adjusted: bool = True) -> dict[str, Any]:
+                   adjusted: bool = True, workers: int = 1, aircraft: str | None = None) -> dict[str, Any]:
     """The whole schedule as one JSON-ready object (see the module docstring); ``adjusted`` off
-    leaves the adjusted-energy table out (its rows empty: a quick look at the rest)."""
+    leaves the adjusted-energy table out (its rows empty: a quick look at the rest). ``workers``
+    above 1 runs the stops on that many local Dask workers (:mod:`brake_model.apps.schedule_runs`),
+    which load the parameter set ``aircraft`` (an ID, ID:variant or path; default the set's label)."""
     from brake_model.apps.landing import run_jsbsim
     runners = {"point-mass": run_point_mass, "jsbsim": run_jsbsim}
     if model not in runners:
         raise ParameterError("--model", model, "-", "point-mass or jsbsim")
     g = grid or schedule_grid()
     ac.require("heat_stack", "wheel_thermal", "engines", "aero")
-    n_ref = len(masses(ac, g)) * len(g.oat) * len(g.pressure_altitude) * len(g.brakes_on_cas)
-    n_adj = 2 * adjusted * len(events(ac)) * len(masses(ac, g)) * len(g.brakes_on_cas) * len(g.pressure_altitude)
-    n_wind = 3 * 5 * len(g.brakes_on_cas)
-    tick = progress(n_ref + n_adj + n_wind) if progress else (lambda: None)
+    if workers > 1:
+        from brake_model.apps import schedule_runs
+        cases = schedule_runs.planned(ac, lambda r: _stop_tables(ac, g, r, adjusted))
+        tick = progress(len(cases)) if progress else (lambda: None)
+        run = schedule_runs.parallel_runner(aircraft or ac.label, model, cases, workers, tick)
+    else:
+        n_ref = len(masses(ac, g)) * len(g.oat) * len(g.pressure_altitude) * len(g.brakes_on_cas)
+        n_adj = 2 * adjusted * len(events(ac)) * len(masses(ac, g)) * len(g.brakes_on_cas) * len(g.pressure_altitude)
+        count = progress(n_ref + n_adj + 3 * 5 * len(g.brakes_on_cas)) if progress else (lambda: None)
 
-    def run(a: AircraftParameters, x: Landing) -> dict[str, Any]:
-        tick()
-        return runners[model](a, x)
-    ref = reference_energy(ac, g, run)
+        def run(a: AircraftParameters, x: Landing) -> dict[str, Any]:
+            count()
+            return runners[model](a, x)
+    ref, wind, adj = _stop_tables(ac, g, run, adjusted)
     z = zones(ac, g)
     melt = None if z["fuse_plug_melt_min"] is None else z["fuse_plug_melt_min"] * MFTLB
     return {"aircraft": ac.label, "model": model,
-            "reference_energy": {**ref, "wind_rule": wind_rule(ac, g, run), **taxi_energy(ac, g)},
-            "adjusted_energy": adjusted_energy(ac, g, ref, run) if adjusted else
-            {"reference": [e / MFTLB for e in g.reference_energy], "rows": {}, "fit_max_deviation_mftlb": {}},
-            "cooling": cooling_times(ac, g, melt), **z,
+            "reference_energy": {**ref, "wind_rule": wind, **taxi_energy(ac, g)},
+            "adjusted_energy": adj, "cooling": cooling_times(ac, g, melt), **z,
             "criterion": "cooling time: until the heat stack is back at the MBE reference temperature "
                          f"({ac.airplane.mbe_reference_brake_temp - ZERO_C:g} C), where the whole design MBE "  # type: ignore
                          "is available again (Eq 24)",
