@@ -337,3 +337,19 @@ def test_schedule_on_workers_is_the_serial_one(b737, grid, schedule):
     par = build_schedule(b737, grid=grid, workers=2, aircraft="B737-400")
     for key in ("reference_energy", "adjusted_energy", "cooling", "caution_zone", "fuse_plug_melt_min"):
         assert par[key] == schedule[key], key
+
+
+def test_a_schedule_where_every_wind_stop_flies_has_no_rule_and_still_writes(b737, grid, tmp_path):
+    """No stop on the ground near the table (every one flies): the wind rule says so, the adjusted
+    rows are empty, and the JSON (no NaN allowed) is still written."""
+    from brake_model.apps.schedule import adjusted_energy, reference_energy, wind_rule
+    from brake_model.errors import LiftOffError
+
+    def flies(ac, x):
+        raise LiftOffError("the airplane left the ground")
+    r = wind_rule(b737, grid, flies)
+    assert r["headwind_kt_per_kt"] is None and "no wind rule" in r["text"]
+    ref = reference_energy(b737, grid, flies)
+    adj = adjusted_energy(b737, grid, ref, flies)
+    assert all(v is None for row in adj["rows"].values() for v in row)
+    json.dumps({"wind": r, "ref": ref, "adj": adj}, allow_nan=False)

@@ -117,7 +117,7 @@ def adjusted_energy(ac: AircraftParameters, g: ScheduleGrid, ref: dict, run: Run
                      _energy(run, ac, mass=m, touchdown_cas=v, braking="rto-max-manual", pressure_altitude=alt) / MFTLB
                      for n, (i, m, s, v, k, alt, oat) in enumerate(cases)])
     rows: dict[str, list[float | None]] = {}
-    scatter: dict[str, float] = {}
+    scatter: dict[str, float | None] = {}
     for rev, braking in events(ac):
         if not rev and braking == "rto-max-manual":
             ev = base
@@ -125,6 +125,10 @@ def adjusted_energy(ac: AircraftParameters, g: ScheduleGrid, ref: dict, run: Run
             ev = np.array([_energy(run, ac, mass=m, touchdown_cas=v, braking=braking, reverse=rev,
                                    pressure_altitude=alt, oat=oat) for _, m, _, v, _, alt, oat in cases]) / MFTLB
         ok = ~(np.isnan(base) | np.isnan(ev))          # the stops on the ground in both
+        if not ok.any():
+            rows[event_name(rev, braking)] = [None] * len(cols)
+            scatter[event_name(rev, braking)] = None
+            continue
         rows[event_name(rev, braking)] = _fit(base[ok], ev[ok], cols)
         fitted = np.array([np.nan if f is None else f for f in _fit(base[ok], ev[ok], base[ok])])
         scatter[event_name(rev, braking)] = float(np.nanmax(np.abs(fitted - ev[ok])))
@@ -140,8 +144,9 @@ def _air(cas: float, pressure_altitude: float, oat: float) -> tuple[float, float
 def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_min: float | None) -> dict:
     """Cooling time [min] after an event of each energy: on the ground, gear down in flight (from
     right after the event), on the ground with the brake fans (when the airplane has them); the
-    indicated temperature when the ground wait ends, its peak in that wait and the BTMS reading of
-    the peak (None without a display scale). None at and above the fuse-plug melt energy
+    indicated temperature when the ground wait ends, its peak in the soak after the event (it
+    may come after the wait ends, as a BTMS reading does) and the BTMS reading of that peak (None
+    without a display scale). None at and above the fuse-plug melt energy
     (the melt zone has no cooling time: clear the runway, stay away from the gear)."""
     net = hs.network(ac)
     target = ac.airplane.mbe_reference_brake_temp
@@ -240,6 +245,9 @@ def wind_rule(ac: AircraftParameters, g: ScheduleGrid, run: Runner) -> dict:
                 e = _energy(run, ac, mass=m, touchdown_cas=v, braking="rto-max-manual", headwind=w)
                 if not math.isnan(e):
                     k[key].append((v - float(speed_of(math.sqrt(e)))) / w)
+    if not (k["headwind"] and k["tailwind"]):        # every stop near the table flies: no rule
+        return {"headwind_kt_per_kt": None, "tailwind_kt_per_kt": None,
+                "text": "no wind rule (the airplane flies at the table's speeds)"}
     kh, kt = float(np.mean(k["headwind"])), float(np.mean(k["tailwind"]))
     return {"headwind_kt_per_kt": kh, "tailwind_kt_per_kt": kt,
             "text": f"enter the table with the brakes-on KIAS less {kh:.2f} x the headwind component, or plus "

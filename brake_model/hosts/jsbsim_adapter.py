@@ -748,6 +748,14 @@ class JsbsimRto:
                 raise ParameterError("decel", "(missing)" if c.decel is None else c.decel, "m/s^2", "(0, 15]",
                                      "the deceleration-target autobrake is a landing's, with its target")
             check("decel", c.decel, "m/s^2", lo=0.0, lo_open=True, hi=15.0)
+            if c.decel_low_speed is not None:
+                low, v_sw, blend = c.decel_low_speed
+                check("decel_low_speed target", low, "m/s^2", lo=0.0, lo_open=True, hi=15.0)
+                check("decel_low_speed switch speed", v_sw, "m/s", lo=0.0)
+                check("decel_low_speed blend", blend, "m/s", lo=0.0, lo_open=True)
+        elif c.decel_low_speed is not None:
+            raise ParameterError("decel_low_speed", str(c.decel_low_speed), "-", "none",
+                                 "only the deceleration-target autobrake uses it")
         return c
 
     def run(self) -> RtoResult:
