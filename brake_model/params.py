@@ -24,7 +24,7 @@ from typing import Any, Callable
 import numpy as np
 
 from brake_model.errors import DataFileError, ParameterError
-from brake_model.laws.heat_sink import carbon_enthalpy, carbon_specific_heat
+from brake_model.laws.heat_sink import CARBON, STEEL, carbon_enthalpy, carbon_specific_heat, stack_heat_capacity
 from brake_model.laws.heat_transfer import disc_stack_area, disc_stack_mass
 from brake_model.units import FT, FT_LBF, KT, LBF, PSI, ZERO_C
 from brake_model.vocabulary import AUTOBRAKE_SETTINGS
@@ -321,20 +321,19 @@ class HeatStack(_Tracked):
 
     def heat_capacity(self, wear: float = 0.0, temp: float | None = None) -> float:
         """M_B c_B of all brakes [J/K]; a carbon stack's at its temperature ``temp`` [K]."""
-        if self.material == "carbon":
-            if temp is None:
-                raise ValueError("a carbon heat stack's capacity depends on its temperature: give temp")
-            return self.mass(wear) * carbon_specific_heat(temp)
-        return self.mass(wear) * self.specific_heat  # type: ignore[operator]
+        if self.material == "carbon" and temp is None:
+            raise ValueError("a carbon heat stack's capacity depends on its temperature: give temp")
+        return self.capacity_law(wear)(0.0 if temp is None else temp)
 
     def capacity_law(self, wear: float = 0.0) -> Callable[[float], float]:
-        """The heat capacity M_B c_B(T) [J/K] of all brakes as a function of the temperature [K],
-        the mass evaluated once (an integrator calls it thousands of times)."""
+        """The heat capacity M_B c_B(T) [J/K] of all brakes as a function of the temperature [K]
+        (:func:`brake_model.laws.heat_sink.stack_heat_capacity`), the mass evaluated once (an
+        integrator calls it thousands of times)."""
         mass = self.mass(wear)
         if self.material == "carbon":
-            return lambda temp: mass * carbon_specific_heat(temp)
-        cp = self.specific_heat
-        return lambda temp: mass * cp  # type: ignore[operator]
+            return lambda temp: stack_heat_capacity(CARBON, 0.0, mass, temp)
+        cap = mass * self.specific_heat  # type: ignore[operator]
+        return lambda temp: stack_heat_capacity(STEEL, cap, mass, temp)
 
     def stored_heat(self, wear: float, temp_from: float, temp_to: float) -> float:
         """Heat [J] that takes all brakes' stacks from ``temp_from`` to ``temp_to`` [K]: M_B c_B dT
@@ -490,10 +489,6 @@ class AutobrakeGains(_Tracked):
     def settings(self) -> tuple[str, ...]:
         """The landing settings this airplane's file gives, in the order of AUTOBRAKE_SETTINGS."""
         return tuple(k for k in AUTOBRAKE_SETTINGS if getattr(self, f"decel_{k}") is not None)
-
-    def target(self, setting: str) -> float:
-        """The deceleration target [m/s^2] of a landing setting (above the switch speed for MAX)."""
-        return self.schedule(setting)[0]
 
     def schedule(self, setting: str) -> tuple[float, float, float, float]:
         """A setting's targets for :func:`brake_model.laws.actuation.autobrake_target`: (target,

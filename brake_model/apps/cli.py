@@ -364,14 +364,10 @@ def cmd_validate(args: argparse.Namespace) -> None:
 def cmd_sweep(args: argparse.Namespace) -> None:
     from brake_model.apps.sweep import load_config, run_sweep
 
-    import os
     if args.max_cases is not None and not 1 <= args.max_cases <= 20_000_000:
         raise ParameterError("--max-cases", args.max_cases, "-", "[1, 20000000]")
     cfg = load_config(Path(args.config), max_cases=args.max_cases)
-    cores = os.cpu_count() or 1
-    if args.workers is not None and not 1 <= args.workers <= (256 if args.allow_many_workers else 4 * cores):
-        raise ParameterError("--workers", args.workers, "-", f"[1, {4 * cores}]",
-                             f"4 per core on this machine ({cores} cores); --allow-many-workers allows up to 256")
+    flags.check_workers(args.workers, args.allow_many_workers, many_flag=True)
     if args.limit is not None and args.limit < 0:
         raise ParameterError("--limit", args.limit, "-", ">= 0")
     out = out_dir("--out", args.out if args.out else str(Path("out") / "sweeps" / cfg.name))

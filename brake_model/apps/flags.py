@@ -187,3 +187,15 @@ def unit_of(column: str) -> str:
         if column.endswith(suffix):
             return unit
     return "-"
+
+
+def check_workers(workers: int | None, allow_many: bool = False, many_flag: bool = False) -> None:
+    """``--workers``: local worker processes, 1 to 4 per core of this machine (up to 256 with
+    ``allow_many``); ``many_flag`` names --allow-many-workers in the refusal (the commands that
+    have it)."""
+    import os
+    from brake_model.errors import ParameterError
+    cores = os.cpu_count() or 1
+    if workers is not None and not 1 <= workers <= (256 if allow_many else 4 * cores):
+        raise ParameterError("--workers", workers, "-", f"[1, {4 * cores}]", f"4 per core on this machine "
+                             f"({cores} cores)" + ("; --allow-many-workers allows up to 256" if many_flag else ""))

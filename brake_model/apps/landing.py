@@ -62,13 +62,14 @@ def _config(ac: AircraftParameters, x: Landing, oat: float) -> Any:
 
 
 def _autobrake_targets(ac: AircraftParameters, x: Landing) -> tuple[float | None, tuple[float, float, float] | None]:
-    """An autobrake landing's deceleration target [m/s^2] and, when its setting has one, the
-    low-speed target with its switch speed and blend (autobrake_target); (None, None) otherwise."""
+    """An autobrake landing's deceleration target [m/s^2] and its low-speed target with the
+    switch speed and blend (autobrake_target; the same target for a setting with one); (None,
+    None) otherwise."""
     if not x.braking.startswith("autobrake-"):
         return None, None
     ac.require("autobrake")
-    target, low, v_sw, blend = ac.autobrake.schedule(x.braking.split("-", 1)[1])      # type: ignore[union-attr]
-    return target, (None if low == target else (low, v_sw, blend))
+    target, *low = ac.autobrake.schedule(x.braking.split("-", 1)[1])      # type: ignore[union-attr]
+    return target, tuple(low)  # type: ignore[return-value]
 
 
 def ground_speed(x: Landing, oat: float) -> float:

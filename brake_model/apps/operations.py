@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import html
 import json
-import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -105,10 +104,7 @@ def cmd_cooling_schedule(args: argparse.Namespace) -> None:
     from brake_model.apps.schedule import build_schedule
     from brake_model.params import load_aircraft
 
-    cores = os.cpu_count() or 1
-    if not 1 <= args.workers <= 4 * cores:
-        raise ParameterError("--workers", args.workers, "-", f"[1, {4 * cores}]", f"4 per core on this machine "
-                             f"({cores} cores)")
+    flags.check_workers(args.workers)
     ac = load_aircraft(args.aircraft)
     out = out_dir("--out", args.out or f"out/cooling-schedule/{ac.label.replace(':', '_')}")
     show = sys.stderr.isatty() and not args.no_progress and not args.json

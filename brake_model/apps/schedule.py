@@ -27,8 +27,7 @@ from brake_model.scenarios import ScheduleGrid, schedule_grid
 from brake_model.solvers import heat_soak as hs
 from brake_model.units import G0, KT, ZERO_C
 
-#: the adjusted-energy rows: (reverse, braking)
-#: the adjusted-energy rows, strongest braking first: Boeing's autobrake settings, then Airbus'
+#: the adjusted-energy rows (reverse, braking), strongest braking first: Boeing's autobrake settings, then Airbus'
 EVENTS = tuple((rev, b) for rev in (False, True) for b in ("rto-max-manual", "max-manual", "autobrake-max",
                                                           "autobrake-3", "autobrake-2", "autobrake-1",
                                                           "autobrake-med", "autobrake-lo"))
@@ -57,14 +56,27 @@ def masses(ac: AircraftParameters, g: ScheduleGrid) -> list[float]:
 Runner = Callable[[AircraftParameters, Landing], dict[str, Any]]
 
 
-def _energy(run: Runner, ac: AircraftParameters, **kw: Any) -> float:
-    """The worst brake's energy [J] of one stop; NaN where the airplane would fly at that speed
-    and weight (JSBSim cannot hold it on its gear: a light airplane at the table's fastest speeds,
-    which no takeoff reaches on the ground)."""
+def runner(model: str) -> Runner:
+    """The stop of a schedule's model: "point-mass" or "jsbsim" (a Landing through JSBSim)."""
+    from brake_model.apps.landing import run_jsbsim
+    runners = {"point-mass": run_point_mass, "jsbsim": run_jsbsim}
+    if model not in runners:
+        raise ParameterError("--model", model, "-", "point-mass or jsbsim")
+    return runners[model]
+
+
+def worst_energy(run: Runner, ac: AircraftParameters, x: Landing) -> float:
+    """The worst brake's energy [J] of the stop ``x``; NaN where the airplane would fly at that
+    speed and weight (JSBSim cannot hold it on its gear: a light airplane at the table's fastest
+    speeds, which no takeoff reaches on the ground)."""
     try:
-        return float(run(ac, Landing(soak=False, **kw))["brake_energy_worst_brake_j"])
+        return float(run(ac, x)["brake_energy_worst_brake_j"])
     except LiftOffError:
         return math.nan
+
+
+def _energy(run: Runner, ac: AircraftParameters, **kw: Any) -> float:
+    return worst_energy(run, ac, Landing(soak=False, **kw))
 
 
 def _none(x: float) -> float | None:
@@ -224,10 +236,9 @@ def wind_rule(ac: AircraftParameters, g: ScheduleGrid, run: Runner) -> dict:
     """How to enter the table with a wind: the change of the brakes-on speed [kt per kt of wind]
     that gives the same energy with no wind, at sea level ISA for three of the schedule's masses
     and each of its speeds, with 10 kt of headwind and of tailwind: the no-wind speed of that
-    energy from the parabola, in the energy's square root, through the no-wind energies at the speed
-    and 12 kt either side of it
-    (at the table's ends, two steps inward: no stop above its fastest speed, where a light airplane
-    may fly)."""
+    energy from the parabola, in the energy's square root, through the no-wind energies at the
+    speed and 12 kt either side of it (at the table's ends, two steps inward: no stop above its
+    fastest speed, where a light airplane may fly)."""
     ms = masses(ac, g)
     lo, hi = min(g.brakes_on_cas), max(g.brakes_on_cas)
     k: dict[str, list[float]] = {"headwind": [], "tailwind": []}
@@ -269,10 +280,7 @@ def build_schedule(ac: AircraftParameters, model: str = "point-mass", grid: Sche
     leaves the adjusted-energy table out (its rows empty: a quick look at the rest). ``workers``
     above 1 runs the stops on that many local Dask workers (:mod:`brake_model.apps.schedule_runs`),
     which load the parameter set ``aircraft`` (an ID, ID:variant or path; default the set's label)."""
-    from brake_model.apps.landing import run_jsbsim
-    runners = {"point-mass": run_point_mass, "jsbsim": run_jsbsim}
-    if model not in runners:
-        raise ParameterError("--model", model, "-", "point-mass or jsbsim")
+    stop = runner(model)
     g = grid or schedule_grid()
     ac.require("heat_stack", "wheel_thermal", "engines", "aero")
     if workers > 1:
@@ -287,7 +295,7 @@ def build_schedule(ac: AircraftParameters, model: str = "point-mass", grid: Sche
 
         def run(a: AircraftParameters, x: Landing) -> dict[str, Any]:
             count()
-            return runners[model](a, x)
+            return stop(a, x)
     ref, wind, adj = _stop_tables(ac, g, run, adjusted)
     z = zones(ac, g)
     melt = None if z["fuse_plug_melt_min"] is None else z["fuse_plug_melt_min"] * MFTLB

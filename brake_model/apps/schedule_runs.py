@@ -34,18 +34,10 @@ def planned(ac: AircraftParameters, tables: Callable[[Any], Any]) -> list[Any]:
 
 def run_batch(aircraft: str, model: str, batch: list[Any]) -> list[float]:
     """One worker's stops: the worst brake's energy [J] of each, NaN where the airplane flies."""
-    from brake_model.apps.landing import run_jsbsim, run_point_mass
+    from brake_model.apps.schedule import runner, worst_energy
     from brake_model.apps.sweep_cases import _aircraft
-    from brake_model.errors import LiftOffError
-    ac = _aircraft(aircraft)
-    run = run_jsbsim if model == "jsbsim" else run_point_mass
-    out = []
-    for x in batch:
-        try:
-            out.append(float(run(ac, x)["brake_energy_worst_brake_j"]))
-        except LiftOffError:
-            out.append(math.nan)
-    return out
+    ac, run = _aircraft(aircraft), runner(model)
+    return [worst_energy(run, ac, x) for x in batch]
 
 
 def parallel_runner(aircraft: str, model: str, cases: list[Any], workers: int,

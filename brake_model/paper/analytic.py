@@ -218,24 +218,11 @@ def cooling_time_for(ac: AircraftParameters, alpha: float, wear: float, temp_fro
     return float(thermal.cooling_time(temp_from, temp_to, ambient, decay_constant_for(ac, alpha, wear)))
 
 
-def cooled_temperature_for(ac: AircraftParameters, alpha: float, wear: float, temp0: float, ambient: float,
-                           duration: float) -> float:
-    """The heat stack's temperature [K] after cooling ``duration`` [s] from ``temp0`` (C12, or its
-    enthalpy form for carbon)."""
-    ac.require("heat_stack")
-    hs = ac.heat_stack
-    assert hs is not None
-    if hs.material == "carbon":
-        return thermal.enthalpy_cooling(temp0, ambient, duration, alpha, hs.area(wear),
-                                        hs.capacity_law(wear))
-    return float(thermal.cooling_temperature(duration, temp0, ambient, decay_constant_for(ac, alpha, wear)))
-
-
 def cooling_curve_for(ac: AircraftParameters, alpha: float, wear: float, temp0: float, ambient: float,
                       times: np.ndarray) -> np.ndarray:
     """The heat stack's temperatures [K] at ``times`` [s] (ascending, >= 0) of one cooling from
-    ``temp0``: :func:`cooled_temperature_for` at every time, the carbon stack's integrated once
-    (its last value is exactly cooled_temperature_for at the last time)."""
+    ``temp0`` in air at ``ambient`` [K] with the combined coefficient ``alpha`` [W/(m^2 K)]: (C12)
+    for steel, its enthalpy form for carbon (integrated once, interpolated between its steps)."""
     ac.require("heat_stack")
     hs = ac.heat_stack
     assert hs is not None

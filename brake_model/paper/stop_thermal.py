@@ -361,19 +361,11 @@ def enthalpy_decel_stop(mass: float, v0: float, decel: float, capacity_of, area:
                              brake_energy=force * v ** 2 / (2.0 * a), times=ts, temps=temps)
 
 
-def enthalpy_cooling(temp0: float, ambient: float, duration: float, alpha: float, area: float, capacity_of,
-                     steps: int = 400) -> float:
-    """Temperature [K] after cooling for ``duration`` [s] (the law of C12 with the capacity
-    ``capacity_of(T)`` [J/K] varying): M c(T) dT/dt = -alpha A (T - T_inf)."""
-    if duration <= 0.0:
-        return temp0
-    return float(enthalpy_cooling_curve(temp0, ambient, duration, alpha, area, capacity_of, steps)[1][-1])
-
-
 def enthalpy_cooling_curve(temp0: float, ambient: float, duration: float, alpha: float, area: float, capacity_of,
                            steps: int = 400) -> tuple[np.ndarray, np.ndarray]:
-    """The cooling of :func:`enthalpy_cooling` as a curve: times [s] (``steps`` + 1 from 0 to
-    ``duration``) and temperatures [K]."""
+    """Cooling for ``duration`` [s] from ``temp0`` [K], the law of C12 with the capacity
+    ``capacity_of(T)`` [J/K] varying, M c(T) dT/dt = -alpha A (T - T_inf), by RK4: times [s]
+    (``steps`` + 1 from 0 to ``duration``) and temperatures [K]."""
     return _rk4(lambda t, T: -alpha * area * (T - ambient) / capacity_of(T), temp0, duration, steps)
 
 
