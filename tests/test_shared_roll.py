@@ -120,3 +120,22 @@ def test_the_sweep_batches_one_roll_together():
         assert firsts == sorted(firsts)
     heavy = [b for b in batches if inputs[b[0]]["mass_kg"] == 60_000.0]
     assert 2 <= len(heavy) <= 4 and max(map(len, heavy)) - min(map(len, heavy)) <= 1
+
+
+def test_a_sweep_case_soaks_as_the_rto_command():
+    """A JSBSim sweep case's fuse-plug and indicated-temperature outputs are those of `rto` for the
+    same case (the one soak of :func:`heat_soak.after_hottest_brake`: the hottest brake on its own
+    share of heat, from the stacks at brakes on); a sweep once soaked the certification-basis energy
+    as heat, from the temperature at brake release."""
+    import brake_model as bm
+    from brake_model.solvers.heat_soak import SOAK_FIELDS
+    x = dict(mass_kg=60_000.0, pressure_altitude_ft=0.0, oat_c=float("nan"), wind_kt=0.0, slope_pct=0.0,
+             wear=0.0, brake_temp_c=100.0, surface="dry", v1_kcas=140.0, vef_kcas=126.0)
+    outputs = SOAK_FIELDS + ("brake_temp_at_brakes_on_c",)
+    row = run_case("jsbsim", ("B737-400", "best-estimate"), x, outputs)
+    s = bm.rto("B737-400", mass_kg=60_000.0, v1_kcas=140.0, vef_kcas=126.0, brake_temp_c=100.0).summary
+    assert row["status"] == "ok", row["error"]
+    for k in outputs:
+        assert row[k] == s[k] if not isinstance(s[k], float) else _rel(s[k], row[k]) <= 1e-9, k
+    # the stacks cooled on the roll: below their temperature at brake release, above the air's
+    assert 15.0 < s["brake_temp_at_brakes_on_c"] < 100.0

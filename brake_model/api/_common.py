@@ -26,26 +26,16 @@ def tracked(run: Callable[[], Any]) -> Any:
         _DEPTH[0] -= 1
 
 
-def hottest_brake(summary: dict[str, Any]) -> tuple[float, float]:
-    """(brake energy, heat) [J] of the stop's hottest brake (the most heat: its fuse plug melts
-    first); the most loaded brake by energy is the summary's brake_energy_worst_brake."""
-    heat = summary["brake_heat_per_brake_j"]
-    i = max(range(len(heat)), key=lambda k: heat[k])
-    return summary["brake_energy_per_brake_j"][i], heat[i]
-
-
-def soak_after(ac: Any, worst: tuple[float, float], start_temp: float, oat: float | None, pressure_altitude: float,
+def soak_after(ac: Any, summary: dict[str, Any], start_temp: float, oat: float | None, pressure_altitude: float,
                wear: float, history: bool) -> dict[str, Any]:
-    """The heat soak on the ground after a stop (:func:`brake_model.solvers.heat_soak.after_stop`)
-    whose hottest brake took ``worst`` = (brake energy, heat) [J], from ``start_temp`` [K], at the
-    OAT [K] (None: ISA); with ``history`` its "soak_history" DataFrame."""
+    """The heat soak on the ground after a stop (:func:`brake_model.solvers.heat_soak.after_hottest_brake`:
+    its hottest brake by the summary's per-brake heat and brake energy), the stacks at ``start_temp``
+    [K] at brake release, at the OAT [K] (None: ISA); with ``history`` its "soak_history" DataFrame."""
     from brake_model.laws import atmosphere
-    from brake_model.solvers.heat_soak import after_stop
-    energy, heat = worst
+    from brake_model.solvers.heat_soak import after_hottest_brake, brakes_on_temp
     oat_k = float(atmosphere.isa_temperature(pressure_altitude)) if oat is None else oat
-    return {"brake_temp_at_brakes_on_c": start_temp - ZERO_C,
-            **after_stop(ac, heat, start_temp, oat_k, pressure_altitude, wear, history=history,
-                         heat_share=heat / energy)}
+    return {"brake_temp_at_brakes_on_c": brakes_on_temp(summary, start_temp) - ZERO_C,
+            **after_hottest_brake(ac, summary, start_temp, oat_k, pressure_altitude, wear, history=history)}
 
 
 def _plain(value: Any) -> Any:

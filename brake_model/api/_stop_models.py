@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any, Callable
 
 from brake_model.api import _inputs as inp
-from brake_model.api._common import hottest_brake, soak_after
+from brake_model.api._common import soak_after
 from brake_model.api.results import Result
 from brake_model.units import MFTLB
 
@@ -25,7 +25,7 @@ def analytic(ac: AircraftParameters, c: dict[str, Any], keep: tuple[bool, bool])
     s["brake_energy_per_brake_j"] = [per_brake] * n
     s["brake_heat_per_brake_j"] = [per_brake] * n
     s["brake_energy_worst_brake_j"], s["brake_energy_worst_brake_mftlb"] = per_brake, per_brake / MFTLB
-    s.update(soak_after(ac, (per_brake, per_brake), c["brake_temp"], c["oat"], 0.0, c["wear"], keep[1]))
+    s.update(soak_after(ac, s, c["brake_temp"], c["oat"], 0.0, c["wear"], keep[1]))
     soak = s.pop("soak_history", None)
     return Result("stop", s, f"Constant-deceleration stop, {ac.display_name} (Eqs C11, 22)",
                   case.history() if keep[0] else None, soak)
@@ -45,7 +45,7 @@ def dynamic(ac: AircraftParameters, c: dict[str, Any], d: dict[str, Any], keep: 
                         solver=inp.choice("solver", d["solver"], ("compiled", "solve_ivp")))
     res = run_stop(ac, c["mass"], c["v0"], cfg)
     s = dict(res.summary)
-    s.update(soak_after(ac, hottest_brake(s), c["brake_temp"], c["oat"], 0.0, c["wear"], keep[1]))
+    s.update(soak_after(ac, s, c["brake_temp"], c["oat"], 0.0, c["wear"], keep[1]))
     soak = s.pop("soak_history", None)
     title = (f"Dynamic stop ({cfg.braking}, anti-skid {'on' if cfg.anti_skid else 'off'}, {cfg.surface}, "
              f"{cfg.thermal} heat stack, {cfg.solver} solver), {ac.display_name}")

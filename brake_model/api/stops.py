@@ -7,7 +7,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any, Callable
 
 from brake_model.api import _inputs as inp
-from brake_model.api._common import hottest_brake, recorded, soak_after, tracked
+from brake_model.api._common import recorded, soak_after, tracked
 from brake_model.api.results import Result
 from brake_model.errors import ParameterError
 from brake_model.units import ZERO_C
@@ -83,7 +83,7 @@ def rto(aircraft: str | AircraftParameters, *, mass_kg: float, v1_kcas: float, v
                              history=inp.switch("history", history), on_step=on_step)
         res = run_rto(ac, cond)
         s = dict(res.summary)
-        s.update(soak_after(ac, hottest_brake(s), cond.brake_temp, cond.oat, cond.pressure_altitude, cond.wear,
+        s.update(soak_after(ac, s, cond.brake_temp, cond.oat, cond.pressure_altitude, cond.wear,
                             inp.switch("soak_history", soak_history)))
         soak = s.pop("soak_history", None)
         return Result("rto", s, f"Rejected takeoff (JSBSim + brake model), {ac.display_name}", res.history, soak,

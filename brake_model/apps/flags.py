@@ -69,7 +69,7 @@ QUANTITIES: dict[str, Quantity] = {
     "brake_ambient_c": Quantity("air around the heat stacks, when not the outside air (the wheel well after a "
                                 "stop; the paper's Figure 9 uses 100 C)", "C", -60.0, 300.0,
                                 "from the coldest day to a hot wheel well", _c),
-    "brake_temp_c": Quantity("heat-stack temperature at brakes on", "C", -60.0, 1_000.0,
+    "brake_temp_c": Quantity("heat-stack temperature at brakes on (rto: at brake release)", "C", -60.0, 1_000.0,
                              "from the coldest day to a stack far beyond its limits", _c),
     "takeoff_limit_c": Quantity("highest heat-stack temperature allowed at the takeoff", "C", -60.0, 1_000.0,
                                 "from the coldest day to a stack far beyond its limits", _c),

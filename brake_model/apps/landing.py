@@ -138,14 +138,10 @@ def _record(ac: AircraftParameters, x: Landing, model: str, s: dict[str, Any], v
 def _finish(ac: AircraftParameters, x: Landing, out: dict[str, Any], temp: float, oat: float,
             history: Any) -> dict[str, Any]:
     """The per-brake energies in million ft-lb, the heat soak, the histories."""
-    from brake_model.solvers.heat_soak import after_stop
+    from brake_model.solvers.heat_soak import after_hottest_brake
     out["brake_energy_per_brake_mftlb"] = [e / MFTLB for e in out["brake_energy_per_brake_j"]]
-    if x.soak:
-        # the hottest brake (the most heat: its fuse plug melts first) and its share of heat
-        heat = out["brake_heat_per_brake_j"]
-        hot = max(range(len(heat)), key=lambda i: heat[i])
-        out.update(after_stop(ac, heat[hot], temp, oat, x.pressure_altitude, x.wear, history=x.history,
-                              heat_share=heat[hot] / out["brake_energy_per_brake_j"][hot]))
+    if x.soak:      # (the landing's stop is adiabatic: its stacks are at ``temp`` at brakes on)
+        out.update(after_hottest_brake(ac, out, temp, oat, x.pressure_altitude, x.wear, history=x.history))
     out["brake_temp_c"] = out["brake_temp_at_brakes_on_c"] = temp - ZERO_C
     if x.history:
         out["history"] = history

@@ -169,7 +169,7 @@ def _jsbsim_outputs(aircraft: str, x: dict[str, Any], s: dict[str, Any], outputs
 def _soak(aircraft: str, x: dict[str, Any], s: dict[str, Any], outputs: tuple[str, ...]) -> dict[str, Any]:
     """The fuse-plug margin of an RTO case (the soak's history only when a field of it is asked for)."""
     from brake_model.laws import atmosphere
-    from brake_model.solvers.heat_soak import SOAK_FIELDS, after_stop
+    from brake_model.solvers.heat_soak import SOAK_FIELDS, after_hottest_brake
     from brake_model.units import FT, ZERO_C
     ac = _aircraft(aircraft)
     alt = x["pressure_altitude_ft"] * FT
@@ -178,8 +178,8 @@ def _soak(aircraft: str, x: dict[str, Any], s: dict[str, Any], outputs: tuple[st
     bt = _nan_to_none(x.get("brake_temp_c", float("nan")))
     follow = any(k in outputs for k in SOAK_FIELDS if k not in ("fuse_plug_margin_j",
                                                                  "fuse_plug_lowest_melting_energy_j"))
-    return after_stop(ac, s["brake_energy_worst_brake_j"], (100.0 if bt is None else bt) + ZERO_C, oat_k, alt, x["wear"],
-                      follow=follow)
+    # the hottest brake on its own share of heat, from the stacks at brakes on: as `brake-model rto`
+    return after_hottest_brake(ac, s, (100.0 if bt is None else bt) + ZERO_C, oat_k, alt, x["wear"], follow=follow)
 
 
 def _run_jsbsim_vmbe(aircraft: str, x: dict[str, Any], outputs: tuple[str, ...] = ()) -> dict[str, Any]:

@@ -440,6 +440,35 @@ def after_stop(ac: AircraftParameters, energy: float, start_temp: float, oat: fl
     return out
 
 
+def hottest_brake(summary: dict[str, Any]) -> tuple[float, float]:
+    """(brake energy, heat) [J] of a stop's hottest brake (the most heat: its fuse plug melts
+    first), from its summary's lists ``brake_energy_per_brake_j`` and ``brake_heat_per_brake_j``;
+    the most loaded brake by energy is the summary's ``brake_energy_worst_brake_j``."""
+    heat = summary["brake_heat_per_brake_j"]
+    i = max(range(len(heat)), key=lambda k: heat[k])
+    return float(summary["brake_energy_per_brake_j"][i]), float(heat[i])
+
+
+def brakes_on_temp(summary: dict[str, Any], initial_temp: float) -> float:
+    """The stack's temperature at brakes on [K]: the summary's ``brake_temp_at_brakes_on_c`` where
+    the stop records it (the JSBSim host's RTO: the stacks cool on the takeoff roll from
+    ``initial_temp``, the temperature at brake release), else ``initial_temp``."""
+    from brake_model.units import ZERO_C
+    recorded = summary.get("brake_temp_at_brakes_on_c")
+    return initial_temp if recorded is None else float(recorded) + ZERO_C
+
+
+def after_hottest_brake(ac: AircraftParameters, summary: dict[str, Any], initial_temp: float, oat: float,
+                        pressure_altitude: float = 0.0, wear: float = 0.0, follow: bool = True,
+                        history: bool = False) -> dict[str, Any]:
+    """:func:`after_stop` for the hottest brake of a stop (:func:`hottest_brake`) from its stack's
+    temperature at brakes on (:func:`brakes_on_temp`), on the certification basis of that brake's
+    own share of heat: the one soak of every command and sweep after a stop."""
+    energy, heat = hottest_brake(summary)
+    return after_stop(ac, heat, brakes_on_temp(summary, initial_temp), oat, pressure_altitude, wear, follow=follow,
+                      history=history, heat_share=heat / energy)
+
+
 def soak_table(s: Soak) -> Any:
     """The soak's history as a DataFrame: time after the stop [min] and every node [C]."""
     import pandas as pd

@@ -14,8 +14,9 @@ HZ = 120.0      #: the host's step rate [1/s] (the ground roll converges at 60-2
 class RtoConditions:
     """A rejected takeoff (SI; speeds are CAS [m/s] unless named ground speed).
 
-    mass [kg]; v1 decision speed; brake_temp heat-stack temperature at brakes on [K]; alpha the
-    combined cooling coefficient of the heat stacks [W/(m^2 K)]; vef engine-failure speed (None: a
+    mass [kg]; v1 decision speed; brake_temp heat-stack temperature at brake release (the
+    start of the roll, or the touchdown) [K], the stacks cooling from it on the roll (the summary's
+    brake_temp_at_brakes_on_c); alpha the combined cooling coefficient of the heat stacks [W/(m^2 K)]; vef engine-failure speed (None: a
     non-engine reject at V1); start_speed: start rolling steadily at this CAS instead of from brake
     release; braking "max-manual" or "autobrake" (RTO setting: maximum pressure at once);
     brake_ambient the cooling's ambient [K] (None: the OAT); fuel on board [kg] (None: the host's

@@ -33,6 +33,8 @@ class Events:
     ke0: dict[str, float] = field(default_factory=dict)
     #: each wheel's books at brakes on: brake heat, slip and bearing energy [J], wheel speed [rad/s]
     books0: list[tuple[float, float, float, float]] = field(default_factory=list)
+    #: each wheel's heat-stack temperature at brakes on [K] (the stacks cool on the takeoff roll)
+    temps0: list[float] = field(default_factory=list)
     books_fcs0: dict[str, float] | None = None
 
 

@@ -324,6 +324,7 @@ class JsbsimRto:
         seq.ev.ke0 = dict(m=n.mass.get_double_value() * SLUG, v=vg, v2=n.speed2(), h=n.h.get_double_value() * FT,
                           rot=sum(g.kinetic_energy() for g in gears), t=lp.t)
         seq.ev.books0 = [(ws.e_brake, ws.e_slip, ws.e_bearing, ws.w) for g in gears for ws in g.wheels]
+        seq.ev.temps0 = [ws.T for g in gears for ws in g.wheels]
         E[_kernel.E_WORK] = 0.0
         n.books_on.set_double_value(1.0)
 

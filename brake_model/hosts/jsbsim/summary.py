@@ -134,6 +134,8 @@ def summary(ac: AircraftParameters, c: RtoConditions, r: Record) -> dict[str, An
         "brake_energy_per_brake_mftlb": [e / MFTLB for e in e_tire],
         "brake_energy_worst_brake_j": max(e_tire), "brake_energy_worst_brake_mftlb": max(e_tire) / MFTLB,
         "peak_brake_temp_c": float(r.E[_kernel.E_TMAX]) - ZERO_C,
+        # the hottest stack when the brakes come on (c.brake_temp is at brake release)
+        "brake_temp_at_brakes_on_c": max(ev.temps0) - ZERO_C,
         "oxidation_margin_c": oxidation_margin(ac, float(r.E[_kernel.E_TMAX])),
         "energy_brakes_j": sum(e_brake), "energy_tire_slip_j": e_slip, "energy_bearings_j": e_bear,
         "energy_drag_j": drag, "energy_rolling_j": rolling, "work_thrust_j": thrust,
