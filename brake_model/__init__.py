@@ -12,7 +12,7 @@ the edges. The front door is :mod:`brake_model.api`, whose names are the package
 """
 from __future__ import annotations
 
-__version__ = "0.2.0"
+from brake_model._version import __version__  # noqa: F401 - the package's own
 
 from typing import Any
 

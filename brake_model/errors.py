@@ -105,6 +105,20 @@ class LiftOffError(SolverError):
     trim it on its gear, or its mains unloaded before V1)."""
 
 
+class Shown(str):
+    """A refused value that is not text, shown as Python writes it (``True``, ``None``, ``2.0``,
+    ``[1]``), not quoted as text."""
+
+    def __new__(cls, value: Any, text: str | None = None) -> "Shown":
+        return super().__new__(cls, repr(value) if text is None else text)
+
+    def __repr__(self) -> str:
+        return str(self)
+
+    def __reduce__(self) -> tuple:          # (a Dask worker sends a refusal back pickled)
+        return Shown, (None, str(self))
+
+
 def _fmt(value: Any) -> str:
     if isinstance(value, float):
         return f"{value:.10g}"      # enough digits that a value just outside a range does not print as its end

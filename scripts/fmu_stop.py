@@ -26,7 +26,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 KT, G0 = 1852.0 / 3600.0, 9.80665
-OUTPUTS = ("braking_force", "heat_stack_temperature_1", "heat_stack_temperature_2", "brake_energy",
+OUTPUTS = ("braking_force", "heat_stack_temperature_1", "heat_stack_temperature_2", "brake_heat",
            "tire_slip_energy", "slip", "brake_pressure", "anti_skid_release")
 
 

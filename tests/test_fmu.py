@@ -76,7 +76,7 @@ def test_stop_driven_by_fmpy_equals_the_cosimulation_step(fmu_path, b737, tmp_pa
         want = [f, ref.wheels[0].T, ref.wheels[1].T, sum(w.e_brake for w in ref.wheels),
                 sum(w.e_slip for w in ref.wheels), ref.wheels[0].slip, ref.wheels[0].p]
         got = [row[c[k]] for k in ("braking_force", "heat_stack_temperature_1", "heat_stack_temperature_2",
-                                   "brake_energy", "tire_slip_energy", "slip", "brake_pressure")]
+                                   "brake_heat", "tire_slip_energy", "slip", "brake_pressure")]
         assert got == pytest.approx(want, rel=1e-9, abs=1e-9)
     assert 1500 < summary["steps"] < 3000                        # a stop of 13-25 s
     absorbed = 2 * (summary["brake_energy_j"] + summary["tire_slip_energy_j"])   # both gears
@@ -130,7 +130,7 @@ def test_any_communication_step_samples_at_dt(fmu_path, b737):
     h, n = 0.004, 125
     inputs = {"ground_speed": 60.0, "normal_load": 2e5, "pedal": 0.5, "ambient_temperature": 300.0}
     steps = [[k * h, h, inputs if k == 0 else {}] for k in range(n)]
-    res = _master24(fmu_path, steps, read=("braking_force", "heat_stack_temperature_1", "brake_energy"))
+    res = _master24(fmu_path, steps, read=("braking_force", "heat_stack_temperature_1", "brake_heat"))
     assert res is not None and res["status"] == [0] * n, res
     start = start_values(b737, initial_temp=400.0)
     unit = np.zeros(bu.NU)

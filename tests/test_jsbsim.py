@@ -41,6 +41,19 @@ def test_default_rto_stops(rto):
     assert h["pressure_cmd_pa"].max() == pytest.approx(3000.0 * PSI, rel=1e-6)
 
 
+def test_the_allowance_is_two_seconds_at_v1_and_the_summary_is_the_stops(rto):
+    """14 CFR 25.109(a): the distance plus 2 s at V1's ground speed (the brakes on at V1 here, so
+    V1's ground speed is the brakes-on one); the distances are where the stop ended, before the
+    parking brake's hold, in which the airplane creeps."""
+    s, h = rto.summary, rto.history
+    assert s["v1_time_s"] == s["brakes_on_time_s"]
+    assert s["accelerate_stop_distance_with_allowance_m"] - s["accelerate_stop_distance_m"] == pytest.approx(
+        2.0 * s["brakes_on_gs_kt"] * KT, rel=1e-12)
+    # the stop is one step past the last recorded one: at most that step's travel ahead of it
+    ahead = s["accelerate_stop_distance_m"] - h["position_m"].iloc[-1]
+    assert 0.0 <= ahead <= h["ground_speed_mps"].iloc[-1] / 120.0
+
+
 def test_held_by_the_brakes_after_the_stop(rto):
     # the RTO ends below 0.5 kt; the brakes then hold the airplane against the idle thrust for 3 s
     assert rto.summary["hold_max_ground_speed_kt"] < 0.5

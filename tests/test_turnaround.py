@@ -20,7 +20,7 @@ def test_turnaround_energy_and_cooling(b737):
     s = run_turnaround(b737, x).summary
     cap = b737.heat_stack.heat_capacity()
     # an adiabatic landing: the brakes take the share of 1/2 M k v^2
-    assert s["peak_temp_after_landing_c"] + ZERO_C - 300.0 == pytest.approx(
+    assert s["peak_brake_temp_after_landing_c"] + ZERO_C - 300.0 == pytest.approx(
         0.8 * 0.5 * 55_000 * b737.airplane.k * (135 * KT) ** 2 / cap, rel=1e-9)
     long = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
                                            v1=140 * KT, turnaround=4 * 3600.0)).summary
@@ -28,7 +28,7 @@ def test_turnaround_energy_and_cooling(b737):
                                             v1=140 * KT, turnaround=10 * 60.0)).summary
     assert long["temp_at_takeoff_c"] < short["temp_at_takeoff_c"]
     assert long["available_energy_at_takeoff_j"] > short["available_energy_at_takeoff_j"]
-    assert long["vmbe_gs_kt_at_takeoff"] > short["vmbe_gs_kt_at_takeoff"]
+    assert long["vmbe_at_takeoff_gs_kt"] > short["vmbe_at_takeoff_gs_kt"]
     air = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
                                           v1=140 * KT, turnaround=10 * 60.0, cooling="airborne")).summary
     assert air["temp_at_takeoff_c"] < short["temp_at_takeoff_c"]      # gear-down cooling is faster
@@ -46,7 +46,7 @@ def test_turnaround_energy_and_cooling(b737):
     none = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
                                            v1=140 * KT, turnaround=0.0)).summary
     assert none["fuse_plug_peak_after_rto_c"] < none["temp_at_takeoff_c"]
-    assert none["fuse_plug_margin_after_rto_j"] > -none["rto_energy_per_brake_j"]
+    assert none["fuse_plug_margin_after_rto_j"] > -none["rto_brake_energy_per_brake_j"]
     assert none["fuse_plug_temp_at_takeoff_c"] < none["temp_at_takeoff_c"]
     if none["fuse_plug_melts_after_rto"]:
         assert none["fuse_plug_melt_after_rto_min"] > 1.0

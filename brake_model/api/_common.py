@@ -54,6 +54,23 @@ def _plain(value: Any) -> Any:
 _SKIP = object()
 
 
+def refuse_keyword(function: str, name: str, keywords: Any) -> None:
+    """Raise the KeywordError of a keyword ``name`` that ``function`` does not take, with the
+    nearest of its ``keywords``."""
+    import difflib
+    from brake_model.errors import KeywordError
+    keywords = list(keywords)
+    near = difflib.get_close_matches(name, keywords, n=1)
+    raise KeywordError(name, function, "-", near[0] if near else "", f"its keywords: {', '.join(keywords)}")
+
+
+def _own_physics(aircraft: Any, default: Any) -> Any:
+    """The physics set a call runs in when it names none: a parameter set given loaded (its
+    ``replace()`` too) runs in the set it was loaded in; an ID in the function's default."""
+    from brake_model.params import AircraftParameters
+    return aircraft.physics.name if isinstance(aircraft, AircraftParameters) else default
+
+
 def recorded(fn: Callable[..., Any]) -> Callable[..., Any]:
     """The API function ``fn`` (one positional argument, the rest keywords) whose Result records
     its inputs, given and defaulted, in ``summary["inputs"]`` (and ``Result.inputs``): what a
@@ -66,20 +83,26 @@ def recorded(fn: Callable[..., Any]) -> Callable[..., Any]:
     import inspect
     open_keywords = bool(code.co_flags & inspect.CO_VARKEYWORDS)      # a **options function checks its own
 
+    required = [n for n in order[1:] if n not in defaults]
+
     def wrapper(*args: Any, **kw: Any) -> Any:
         unknown = [] if open_keywords else sorted(set(kw) - set(order))
         if unknown:
-            import difflib
-            from brake_model.errors import KeywordError
-            near = difflib.get_close_matches(unknown[0], order, n=1)
-            raise KeywordError(unknown[0], fn.__name__, "-", near[0] if near else "",
-                               f"its keywords: {', '.join(order[1:])}")
+            refuse_keyword(fn.__name__, unknown[0], order[1:])
+        if "physics" in order and "physics" not in kw:
+            kw["physics"] = _own_physics(args[0] if args else kw.get(first), defaults.get("physics"))
+        for name in required:           # a required number given as None: refused as any other non-number
+            if name in kw and kw[name] is None:
+                from brake_model.api._inputs import refuse_none
+                refuse_none(name)
         result = fn(*args, **kw)
         given = {first: args[0] if args else kw.get(first), **defaults, **kw}
         names = [n for n in order if n in given] + sorted(set(given) - set(order))
         inputs = {k: v for k, v in ((k, _plain(given[k])) for k in names) if v is not _SKIP}
         result.inputs = inputs
         result.summary["inputs"] = inputs
+        from brake_model._version import __version__
+        result.summary["brake_model_version"] = __version__       # what made it, beside its inputs and physics
         return result
     for attr in ("__name__", "__qualname__", "__doc__", "__module__"):
         setattr(wrapper, attr, getattr(fn, attr))

@@ -6,10 +6,11 @@ whose range depends on it checked against it. A refusal is a :class:`~brake_mode
 own words (the command line names the flag instead)."""
 from __future__ import annotations
 
+import numbers
 from typing import TYPE_CHECKING, Any
 
 from brake_model.apps import flags
-from brake_model.errors import ParameterError, RangeError
+from brake_model.errors import ParameterError, RangeError, Shown
 from brake_model.units import ZERO_C
 from brake_model.vocabulary import PHYSICS_NAMES
 
@@ -22,8 +23,10 @@ def si(name: str, value: float | None) -> Any:
     if value is None:
         return None
     q = flags.QUANTITIES[name]
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ParameterError(name, value, q.unit, q.range_text().removesuffix(q.suffix()), "a number")
+    # any real number (numpy's and pandas' integers and floats too), not a switch
+    if isinstance(value, bool) or _numpy_bool(value) or not isinstance(value, numbers.Real):
+        raise ParameterError(name, value if isinstance(value, str) else Shown(value), "-",
+                             f"a number in {q.range_text()}, not {type(value).__name__}")
     v = float(value)
     problem = q.problem(v)
     if problem:
@@ -38,11 +41,29 @@ def choice(name: str, value: Any, choices: tuple[str, ...]) -> str:
     return value
 
 
+def _numpy_bool(value: Any) -> bool:
+    """numpy's boolean (told by its type, without importing numpy: ``--help`` runs without it)."""
+    return type(value).__module__ == "numpy" and type(value).__name__ in ("bool_", "bool")
+
+
+def refuse_none(name: str) -> None:
+    """Refuse None for the required keyword ``name``."""
+    q = flags.QUANTITIES.get(name)
+    raise ParameterError(name, Shown(None), "-", f"a number in {q.range_text()}" if q is not None else "a value")
+
+
+#: a switch's words, as a sweep config gives them
+SWITCH_WORDS = {"on": True, "off": False}
+
+
 def switch(name: str, value: Any) -> bool:
-    """An on/off keyword (True or False, not a word that reads like one)."""
-    if not isinstance(value, bool):
-        raise ParameterError(name, repr(value), "-", "True or False")
-    return value
+    """An on/off keyword: True or False (numpy's too), or the words "on" and "off" of a sweep
+    config; no other word that reads like one ("yes", "true", "On")."""
+    if isinstance(value, bool) or _numpy_bool(value):
+        return bool(value)
+    if isinstance(value, str) and value in SWITCH_WORDS:
+        return SWITCH_WORDS[value]
+    raise ParameterError(name, value if isinstance(value, str) else Shown(value), "-", "True or False (or 'on', 'off')")
 
 
 def airplane(aircraft: str | AircraftParameters, physics: str) -> AircraftParameters:

@@ -47,6 +47,9 @@ def dynamic(ac: AircraftParameters, c: dict[str, Any], d: dict[str, Any], keep: 
     s = dict(res.summary)
     s.update(soak_after(ac, s, c["brake_temp"], c["oat"], 0.0, c["wear"], keep[1]))
     soak = s.pop("soak_history", None)
+    from brake_model import _jit
+    # (a first command-line run before the kernels are compiled runs the same scheme as plain Python)
+    solver = f"{cfg.solver} solver" if cfg.solver != "compiled" or _jit.enabled() else "compiled solver's scheme as plain Python"
     title = (f"Dynamic stop ({cfg.braking}, anti-skid {'on' if cfg.anti_skid else 'off'}, {cfg.surface}, "
-             f"{cfg.thermal} heat stack, {cfg.solver} solver), {ac.display_name}")
+             f"{cfg.thermal} heat stack, {solver}), {ac.display_name}")
     return Result("stop", s, title, res.history if keep[0] else None, soak, plotter)

@@ -74,7 +74,7 @@ def vmbe(aircraft: str | AircraftParameters, *, mass_kg: float, pressure_altitud
             "density_altitude_ft": float(atmosphere.density_altitude(s)) / FT if 0.297 <= s <= 1.08 else None,
             "design_mbe_j": ac.airplane.design_mbe, "mbe_j": b.mbe, "residual_energy_j": b.rbe, "taxi_energy_j": b.tbe,
             "available_energy_j": b.abe,
-            "max_brake_temp_c": (ac.max_heat_stack_temp - ZERO_C) if ac.heat_stack is not None
+            "brake_temp_limit_c": (ac.max_heat_stack_temp - ZERO_C) if ac.heat_stack is not None
             and ac.airplane.mbe_reference_brake_temp is not None else None,
         }
         return Result("vmbe", summary, f"V_MBE, {ac.display_name}, {mass:g} kg (Eq 18)")

@@ -14,19 +14,22 @@ from brake_model.errors import SolverError
 
 def with_units(df: Any, **attrs: Any) -> Any:
     """The DataFrame with every column's unit (the one its name ends in) in ``attrs["units"]``,
-    and ``attrs`` (aircraft, physics) beside it."""
+    and ``attrs`` (aircraft, physics, model) and the package's version (``brake_model_version``)
+    beside it."""
     if df is None:
         return None
+    from brake_model._version import __version__
     from brake_model.apps.flags import unit_of
     df.attrs["units"] = {c: unit_of(c) for c in df.columns}
     df.attrs.update(attrs)
+    df.attrs.setdefault("brake_model_version", __version__)
     return df
 
 
 def write_table(df: Any, path: str | Path) -> Path:
     """Write a DataFrame as CSV or parquet, chosen by the file suffix (an existing file is
     replaced); a parquet file carries every column's unit in its field metadata (``unit``) and the
-    table's attrs (aircraft, physics) in its schema metadata (``brake_model.*``), a CSV file its
+    table's attrs (aircraft, physics, model, version) in its schema metadata (``brake_model.*``), a CSV file its
     units in the column names."""
     path = Path(path)
     suffix = path.suffix.lower()
@@ -78,7 +81,7 @@ class Result:
     def __init__(self, command: str, summary: dict[str, Any], title: str = "", history: Any = None,
                  soak_history: Any = None, plotter: Callable[..., Any] | None = None) -> None:
         self.command, self.summary, self.title = command, finite_summary(summary), title
-        attrs = {k: summary.get(k) for k in ("aircraft", "physics")}
+        attrs = {k: summary.get(k) for k in ("aircraft", "physics", "model")}
         self.history, self.soak_history = with_units(history, **attrs), with_units(soak_history, **attrs)
         self._plotter = plotter
 

@@ -4,20 +4,20 @@ touchdown, through JSBSim or the point-mass model). Keywords are the command lin
 unit in the name; the results are :class:`~brake_model.api.results.Result` objects."""
 from __future__ import annotations
 
+import inspect
 from typing import TYPE_CHECKING, Any, Callable
 
 from brake_model.api import _inputs as inp
-from brake_model.api._common import recorded, soak_after, tracked
+from brake_model.api._common import recorded, refuse_keyword, soak_after, tracked
 from brake_model.api.results import Result
 from brake_model.errors import ParameterError
 from brake_model.units import ZERO_C
-from brake_model.vocabulary import AUTOBRAKE_SETTINGS
+from brake_model.vocabulary import LANDING_BRAKINGS
 
 if TYPE_CHECKING:
     from brake_model.params import AircraftParameters
 
 #: the brakings of a landing: maximum manual, or an autobrake setting the parameter file gives
-LANDING_BRAKINGS = ("max-manual", *(f"autobrake-{k}" for k in AUTOBRAKE_SETTINGS))
 
 
 def _limit_c(ac: AircraftParameters) -> float | None:
@@ -103,23 +103,14 @@ def landing(aircraft: str | AircraftParameters, *, mass_kg: float, touchdown_kia
     max; Airbus' lo, med); ``reverse_thrust`` the reversers at the detent; ``brake_temp_c`` the
     heat stacks before the landing (None: the OAT). Summary: the keys of ``brake-model landing
     --json``."""
-    from brake_model.apps.landing import Landing, run_jsbsim, run_point_mass
+    from brake_model.apps.landing import Landing, check_braking, run_jsbsim, run_point_mass
 
     def run() -> Result:
         ac = inp.airplane(aircraft, physics)
         mass, temp = inp.si("mass_kg", mass_kg), inp.si("brake_temp_c", brake_temp_c)
         inp.check_masses(ac, mass_kg=mass)
         inp.check_brakes_on_temp(ac, temp)
-        b = inp.choice("braking", braking, LANDING_BRAKINGS)
-        if b != "max-manual":
-            have = list(ac.autobrake.settings()) if ac.autobrake is not None else []
-            if not have:
-                raise ParameterError("braking", b, "-", "max-manual", f"the {ac.label}'s file gives no autobrake "
-                                     "decelerations")
-            if b[len("autobrake-"):] not in have:
-                raise ParameterError("braking", b, "-", "one of " + ", ".join(["max-manual", *(f"autobrake-{k}"
-                                                                                     for k in have)]),
-                                     f"the autobrake settings {ac.label}'s file gives the decelerations of")
+        b = check_braking(ac, inp.choice("braking", braking, LANDING_BRAKINGS))
         m = inp.choice("model", model, ("jsbsim", "point-mass"))
         x = Landing(mass=mass, touchdown_cas=inp.si("touchdown_kias", touchdown_kias), braking=b,
                     reverse=inp.switch("reverse_thrust", reverse_thrust),
@@ -161,7 +152,7 @@ def stop(aircraft: str | AircraftParameters, *, mass_kg: float, brakes_on_gs_kt:
         ac = inp.airplane(aircraft, physics)
         unknown = sorted(set(dynamic) - set(DYNAMIC_KEYWORDS))
         if unknown:
-            raise TypeError(f"stop() got an unexpected keyword argument {unknown[0]!r}")
+            refuse_keyword("stop", unknown[0], [*inspect.signature(stop).parameters][1:-1] + [*DYNAMIC_KEYWORDS])
         if (brakes_on_gs_kt is None) == (brakes_on_gs_mps is None):
             raise ParameterError("brakes_on_gs_kt", "(one of brakes_on_gs_kt, brakes_on_gs_mps)", "-",
                                  "exactly one of them")

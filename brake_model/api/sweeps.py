@@ -17,7 +17,8 @@ class SweepResult(Result):
     def dataset(self) -> Any:
         from brake_model.api.results import with_units
         from brake_model.apps.sweep import read_dataset
-        return with_units(read_dataset(Path(self.summary["out"])), physics=self.summary.get("physics"))
+        return with_units(read_dataset(Path(self.summary["out"])),
+                          **{k: self.summary.get(k) for k in ("aircraft", "physics", "model", "brake_model_version")})
 
 
 @recorded

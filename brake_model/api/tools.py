@@ -18,12 +18,13 @@ if TYPE_CHECKING:
 
 @recorded
 def fmu(aircraft: str | AircraftParameters, *, out: str | Path, variant: str | None = None, surface: str = "dry",
-        wear: float = 0.0, cooling: str = "constant", h_w_m2k: float = 100.0, brake_temp_c: float = 100.0,
+        wear: float = 0.0, cooling: str = "constant", h_w_m2k: float | None = None, brake_temp_c: float = 100.0,
         physics: str = "paper") -> Result:
     """Build the FMU of one main gear's brake units (:mod:`brake_model.hosts.fmu_gear`) into
     ``out`` (FILE.fmu, replaced): the parameter set's values are its start values, ``surface``,
-    ``wear``, ``cooling`` ("constant" at ``h_w_m2k``, or "correlation", the disc correlation C7
-    plus radiation) and the stack at ``brake_temp_c`` its options. ``variant`` names a variant of
+    ``wear``, ``cooling`` ("constant" at ``h_w_m2k``, None: 100 W/(m^2 K), the paper's Figure 7; or
+    "correlation", the disc correlation C7 plus radiation, which takes no ``h_w_m2k``) and the
+    stack at ``brake_temp_c`` (below the heat-stack limit) its options. ``variant`` names a variant of
     ``aircraft`` (the same as "ID:variant"). The FMU's brake unit is the paper's physics set (a
     constant specific heat, the exponential tire curve): ``physics`` must be "paper". Summary:
     the keys of ``brake-model fmu --json``."""
@@ -46,9 +47,14 @@ def fmu(aircraft: str | AircraftParameters, *, out: str | Path, variant: str | N
                 raise
             raise ParameterError("variant", variant, "-", exc.valid.replace("variants", "one of"), exc.why) from None
         temp = inp.si("brake_temp_c", brake_temp_c)
+        inp.check_brakes_on_temp(ac, temp)
+        how = inp.choice("cooling", cooling, ("constant", "correlation"))
+        if how == "correlation" and h_w_m2k is not None:
+            raise ParameterError("h_w_m2k", h_w_m2k, "-", "only with cooling='constant'",
+                                 "the correlation (C7) makes its own coefficient")
         path, seconds = build_fmu(ac, Path(out), surface=inp.check_surface(ac, surface), wear=inp.si("wear", wear),
-                                  cooling=inp.choice("cooling", cooling, ("constant", "correlation")),
-                                  alpha=inp.si("h_w_m2k", h_w_m2k), initial_temp=temp)
+                                  cooling=how, alpha=inp.si("h_w_m2k", 100.0 if h_w_m2k is None else h_w_m2k),
+                                  initial_temp=temp)
         summary = {"aircraft": ac.label, "physics": ac.physics.name, "fmu": str(path), "build_time_s": seconds,
                    "size_bytes": path.stat().st_size, "brake_temp_c": temp - ZERO_C}
         return Result("fmu", summary, f"FMI 2.0 co-simulation FMU, one main gear of {ac.display_name}")

@@ -166,11 +166,11 @@ _METAVAR = {"kg": "KG", "ft": "FT", "C": "C", "kt": "KT", "KCAS": "KCAS", "KIAS"
 COLUMN_UNITS = {"_s": "s", "_m": "m", "_ft": "ft", "_kt": "kt", "_keas": "KEAS", "_kcas": "KCAS", "_ktas": "KTAS",
                 "_kias": "KIAS", "_mps": "m/s", "_mps2": "m/s^2", "_n": "N", "_j": "J", "_mj": "MJ", "_mftlb": "Mft-lb",
                 "_c": "C", "_k": "K", "_pa": "Pa", "_psi": "psi", "_kg": "kg", "_radps": "rad/s", "_w": "W",
-                "_pct": "%", "_min": "min", "_per_s": "1/s", "_m2k": "W/(m^2 K)", "_norm": "-",
+                "_pct": "%", "_min": "min", "_per_s": "1/s", "_m2k": "W/(m^2 K)", "_m2": "m^2", "_j_k": "J/K", "_norm": "-",
                 "_ratio": "-", "_coeff": "-", "_mftlb_per_mile": "Mft-lb/mile", "_bytes": "bytes"}
 #: result columns without a unit suffix: dimensionless, or text
 DIMENSIONLESS = {"sigma", "max_slip", "wear", "slip", "biot", "iterations", "energy_balance_rel_error",
-                 "headwind_factor", "tailwind_factor", "cg_main_share", "case_id", "steps"}
+                 "headwind_factor", "tailwind_factor", "cg_main_share", "case_id", "steps", "indicated_peak_btms"}
 
 
 def unit_of(column: str) -> str:
@@ -182,15 +182,22 @@ def unit_of(column: str) -> str:
 
 
 def check_workers(workers: int | None, allow_many: bool = False, many_flag: bool = False) -> None:
-    """``--workers``: local worker processes, 1 to 4 per core of this machine (up to 256 with
-    ``allow_many``); ``many_flag`` names --allow-many-workers in the refusal (the commands that
-    have it)."""
+    """``workers``: local worker processes, a whole number from 1 to 4 per core of this machine (up
+    to 256 with ``allow_many``); ``many_flag`` names allow_many_workers in the refusal (the
+    functions that have it). In the API's keywords: the command line names its flags."""
+    import numbers
     import os
-    from brake_model.errors import ParameterError
+    from brake_model.errors import ParameterError, Shown
     cores = os.cpu_count() or 1
-    if workers is not None and not 1 <= workers <= (256 if allow_many else 4 * cores):
-        raise ParameterError("--workers", workers, "-", f"[1, {4 * cores}]", f"4 per core on this machine "
-                             f"({cores} cores)" + ("; --allow-many-workers allows up to 256" if many_flag else ""))
+    top = 256 if allow_many else 4 * cores
+    if workers is None:
+        return
+    if isinstance(workers, bool) or not isinstance(workers, numbers.Integral):
+        raise ParameterError("workers", workers if isinstance(workers, str) else Shown(workers), "-",
+                             f"a whole number in [1, {top}]")
+    if not 1 <= workers <= top:
+        raise ParameterError("workers", int(workers), "-", f"[1, {top}]", f"4 per core on this machine "
+                             f"({cores} cores)" + ("; allow_many_workers allows up to 256" if many_flag else ""))
 
 
 def mass_range(ac: Any) -> tuple[float, float, str]:

@@ -16,9 +16,27 @@ from brake_model.laws import atmosphere
 from brake_model.params import AircraftParameters
 from brake_model.scenarios import landing_procedure
 from brake_model.units import KT, MFTLB, ZERO_C
-from brake_model.vocabulary import AUTOBRAKE_SETTINGS
+from brake_model.vocabulary import LANDING_BRAKINGS
 
-BRAKINGS = ("max-manual", *(f"autobrake-{k}" for k in AUTOBRAKE_SETTINGS), "rto-max-manual")
+BRAKINGS = (*LANDING_BRAKINGS, "rto-max-manual")
+
+
+def check_braking(ac: AircraftParameters, braking: str) -> str:
+    """A landing's braking that the airplane has: max-manual, or an autobrake setting whose
+    deceleration its file gives."""
+    from brake_model.errors import ParameterError
+    check_choice("braking", braking, LANDING_BRAKINGS)
+    if braking == "max-manual":
+        return braking
+    have = list(ac.autobrake.settings()) if ac.autobrake is not None else []
+    if not have:
+        raise ParameterError("braking", braking, "-", "max-manual", f"the {ac.label}'s file gives no autobrake "
+                             "decelerations")
+    if braking[len("autobrake-"):] not in have:
+        raise ParameterError("braking", braking, "-", "one of " + ", ".join(["max-manual", *(f"autobrake-{k}"
+                                                                                     for k in have)]),
+                             f"the autobrake settings {ac.label}'s file gives the decelerations of")
+    return braking
 
 
 @dataclass(frozen=True)

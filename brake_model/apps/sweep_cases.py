@@ -12,6 +12,9 @@ from typing import Any, Callable
 from brake_model.errors import BrakeModelError, LiftOffError, SolverError
 
 
+_NAN = float("nan")
+
+
 def _nan_to_none(x: float) -> float | None:
     return None if x != x else x
 
@@ -123,7 +126,7 @@ def _run_dynamic(aircraft: str, x: dict[str, Any], outputs: tuple[str, ...] = ()
     fig7 = thermal_conditions("figure7")
     cfg = DynamicConfig(braking=x["braking"], surface=x["surface"], anti_skid=x["anti_skid"] == "on", wear=x["wear"],
                         ambient=fig7.enclosure_temp, alpha=fig7.alpha,
-                        decel=fig7.decel if x["braking"] == "autobrake" else None,
+                        decel=x.get("decel_mps2", fig7.decel) if x["braking"] == "autobrake" else None,
                         initial_temp=x["brake_temp_c"] + ZERO_C, pressure_altitude=x["pressure_altitude_ft"] * FT,
                         oat=None if oat is None else oat + ZERO_C, headwind=x["wind_kt"] * KT,
                         slope=x["slope_pct"] / 100)
@@ -140,7 +143,9 @@ def _rto_conditions(x: dict[str, Any], v1: float, vef: float | None, hold: bool 
                          oat=None if oat is None else oat + ZERO_C, headwind=x["wind_kt"] * KT,
                          slope=x["slope_pct"] / 100, surface=x.get("surface", "dry"), wear=x["wear"],
                          brake_temp=(100.0 if bt is None else bt) + ZERO_C, alpha=thermal_conditions("figure7").alpha,
-                         history=False, hold=hold)
+                         braking=x.get("braking", "max-manual"), anti_skid=x.get("anti_skid", "on") == "on",
+                         reverse_thrust=x.get("reverse_thrust", "off") == "on", fuel=_nan_to_none(x.get("fuel_kg", _NAN)),
+                         main_gear_share=_nan_to_none(x.get("cg_main_share", _NAN)), history=False, hold=hold)
 
 
 def _jsbsim_conditions(x: dict[str, Any], outputs: tuple[str, ...]) -> Any:
@@ -259,8 +264,26 @@ def _search_v1(ac: Any, x: dict[str, Any], target: float, v1: float) -> tuple:
     raise BrakeModelError(f"the V_MBE search did not converge in {it} RTOs (E/E_avail = {e / target:.4f})")
 
 
+def _run_landing(model: str) -> Callable[[str, dict[str, Any], tuple[str, ...]], dict[str, Any]]:
+    """A landing case of ``model`` ("jsbsim" or "point-mass"): `brake-model landing`'s run (the heat
+    soak only when a field of it is asked for)."""
+    def run(aircraft: str, x: dict[str, Any], outputs: tuple[str, ...] = ()) -> dict[str, Any]:
+        from brake_model.apps.landing import Landing, run_jsbsim, run_point_mass
+        from brake_model.solvers.heat_soak import SOAK_FIELDS
+        from brake_model.units import FT, KT, ZERO_C
+        oat, bt = _nan_to_none(x["oat_c"]), _nan_to_none(x["brake_temp_c"])
+        case = Landing(mass=x["mass_kg"], touchdown_cas=x["touchdown_kias"] * KT, braking=x["braking"],
+                       reverse=x["reverse_thrust"] == "on", pressure_altitude=x["pressure_altitude_ft"] * FT,
+                       oat=None if oat is None else oat + ZERO_C, headwind=x["wind_kt"] * KT,
+                       slope=x["slope_pct"] / 100, surface=x["surface"], wear=x["wear"],
+                       brake_temp=None if bt is None else bt + ZERO_C, soak=any(k in outputs for k in SOAK_FIELDS))
+        return (run_jsbsim if model == "jsbsim" else run_point_mass)(_aircraft(aircraft), case)
+    return run
+
+
 V1_SEARCH_CAP = 105.0   #: highest V1 tried [m/s CAS] (204 KCAS): above it the airplane would be flying
 
 
 _RUNNERS: dict[str, Callable[[str, dict[str, Any], tuple[str, ...]], dict[str, Any]]] = {
-    "analytic": _run_analytic, "dynamic": _run_dynamic, "jsbsim": _run_jsbsim, "jsbsim-vmbe": _run_jsbsim_vmbe}
+    "analytic": _run_analytic, "dynamic": _run_dynamic, "jsbsim": _run_jsbsim, "jsbsim-vmbe": _run_jsbsim_vmbe,
+    "jsbsim-landing": _run_landing("jsbsim"), "point-mass-landing": _run_landing("point-mass")}

@@ -44,6 +44,7 @@ import pandas as pd
 
 from brake_model.apps.flags import QUANTITIES
 from brake_model.errors import DataFileError, ParameterError
+from brake_model.vocabulary import LANDING_BRAKINGS
 
 # ----------------------------------------------------------------------------- the models' inputs
 # name -> (unit, lo, hi, default); the numeric inputs are the command line's quantities (one name,
@@ -60,16 +61,31 @@ _NAN = float("nan")
 _COMMON: Spec = {"mass_kg": _q("mass_kg", None), "pressure_altitude_ft": _q("pressure_altitude_ft", 0.0),
                  "oat_c": _q("oat_c", _NAN), "wind_kt": _q("wind_kt", 0.0), "slope_pct": _q("slope_pct", 0.0),
                  "wear": _q("wear", 0.0)}
+#: a landing's inputs (`brake-model landing`; brake_temp_c nan: the OAT), its braking one of the
+#: landing's (the autobrake settings the airplane's file gives)
+_LANDING: Spec = {**_COMMON, "touchdown_kias": _q("touchdown_kias", None), "braking": ("text", None, None, "max-manual"),
+                  "reverse_thrust": ("text", None, None, "off"), "surface": ("text", None, None, "dry"),
+                  "brake_temp_c": _q("brake_temp_c", _NAN)}
 INPUTS: dict[str, Spec] = {
     "analytic": {**_COMMON, "slope_length_ft": _q("slope_length_ft", 2250.0), "brake_temp_c": _q("brake_temp_c", _NAN),
                  "taxi_energy_mj": _q("taxi_energy_mj", 0.0)},
     "dynamic": {**_COMMON, "brakes_on_gs_kt": _q("brakes_on_gs_kt", None), "brake_temp_c": _q("brake_temp_c", 126.85),
                 "braking": ("text", None, None, "max-manual"), "surface": ("text", None, None, "dry"),
-                "anti_skid": ("text", None, None, "on")},
+                "anti_skid": ("text", None, None, "on"), "decel_mps2": _q("decel_mps2", 5.6)},
     "jsbsim": {**_COMMON, "v1_kcas": _q("v1_kcas", None), "vef_kcas": _q("vef_kcas", _NAN),
-               "brake_temp_c": _q("brake_temp_c", 100.0), "surface": ("text", None, None, "dry")},
+               "brake_temp_c": _q("brake_temp_c", 100.0), "surface": ("text", None, None, "dry"),
+               "braking": ("text", None, None, "max-manual"), "anti_skid": ("text", None, None, "on"),
+               "reverse_thrust": ("text", None, None, "off"), "fuel_kg": _q("fuel_kg", _NAN),
+               "cg_main_share": _q("cg_main_share", _NAN)},
     "jsbsim-vmbe": {**_COMMON, "brake_temp_c": _q("brake_temp_c", _NAN), "taxi_energy_mj": _q("taxi_energy_mj", 0.0)},
+    "jsbsim-landing": _LANDING, "point-mass-landing": _LANDING,
 }
+_LANDING_OUT = ("braking_distance_m", "stop_time_s", "mean_decel_mps2", "brake_energy_worst_brake_j",
+                "brake_energy_worst_brake_mftlb", "peak_brake_temp_c", "fuse_plug_margin_j", "energy_balance_rel_error")
+_LANDING_MORE = ("brake_heat_worst_brake_j", "brakes_on_gs_kt", "kinetic_energy_at_brakes_on_j", "energy_drag_j",
+                 "energy_tire_slip_j", "work_thrust_j", "fuse_plug_lowest_melting_energy_j", "fuse_plug_peak_c",
+                 "fuse_plug_peak_min", "fuse_plug_margin_c", "indicated_peak_c", "indicated_peak_min",
+                 "indicated_peak_btms")
 OUTPUTS: dict[str, tuple[str, ...]] = {
     "analytic": ("vmbe_keas", "vmbe_kcas", "vmbe_ktas", "vmbe_gs_kt", "sigma", "available_energy_j"),
     "dynamic": ("stop_time_s", "braking_distance_m", "peak_brake_temp_c", "energy_brakes_j", "energy_tire_slip_j",
@@ -78,18 +94,23 @@ OUTPUTS: dict[str, tuple[str, ...]] = {
                "brakes_on_speed_kcas", "peak_brake_temp_c", "brake_energy_worst_brake_j", "energy_balance_rel_error"),
     "jsbsim-vmbe": ("vmbe_kcas", "vmbe_eq18_kcas", "vmbe_eq18_level_still_air_keas", "brake_energy_worst_brake_j",
                     "available_energy_per_brake_j", "iterations", "limited_by"),
+    "jsbsim-landing": _LANDING_OUT, "point-mass-landing": _LANDING_OUT,
 }
 #: outputs a sweep may ask for besides the default ones
 OPTIONAL_OUTPUTS: dict[str, tuple[str, ...]] = {
     "analytic": (), "dynamic": ("kinetic_energy_at_brakes_on_j",), "jsbsim-vmbe": (),
-    "jsbsim": ("hold_max_ground_speed_kt", "max_lateral_deviation_m", "engine_failure_time_s", "energy_brakes_j",
+    "jsbsim-landing": _LANDING_MORE, "point-mass-landing": _LANDING_MORE,
+    "jsbsim": ("accelerate_stop_distance_with_allowance_m", "hold_max_ground_speed_kt", "max_lateral_deviation_m", "engine_failure_time_s", "energy_brakes_j",
                "energy_tire_slip_j", "brakes_on_gs_kt", "kinetic_energy_at_brakes_on_j", "steps",
                "fuse_plug_margin_j", "fuse_plug_lowest_melting_energy_j", "fuse_plug_peak_c", "fuse_plug_peak_min", "fuse_plug_margin_c",
                "indicated_peak_c", "indicated_peak_min"),
 }
 #: the text inputs' words, as the command line's choices have them (the surfaces are the airplane's
 #: tire curves, checked against it); anything else is refused, "On", "yes" or "true" included
-TEXT_CHOICES: dict[str, tuple[str, ...]] = {"braking": ("max-manual", "autobrake"), "anti_skid": ("on", "off")}
+#: a switch's words (TOML's true and false are taken for them)
+SWITCH = ("on", "off")
+TEXT_CHOICES: dict[str, tuple[str, ...]] = {"braking": ("max-manual", "autobrake"), "anti_skid": SWITCH,
+                                            "reverse_thrust": SWITCH}
 _TOP = {"sweep", "grid", "random", "fixed"}
 _SWEEP = {"model", "aircraft", "seed", "outputs", "name", "physics"}
 
@@ -138,7 +159,8 @@ def _read_toml(path: Path) -> dict[str, Any]:
 
 #: a sweep's physics set unless its config names one: the command line's default for that model
 #: (the paper's own relations in the paper's set, the simulated operations in the best estimate)
-DEFAULT_PHYSICS = {"analytic": "paper", "dynamic": "paper", "jsbsim": "best-estimate", "jsbsim-vmbe": "best-estimate"}
+DEFAULT_PHYSICS = {"analytic": "paper", "dynamic": "paper", "jsbsim": "best-estimate", "jsbsim-vmbe": "best-estimate",
+                   "jsbsim-landing": "best-estimate", "point-mass-landing": "best-estimate"}
 
 
 def _sweep_table(raw: dict[str, Any], path: Path) -> tuple[str, int, tuple[str, ...], str, str, str]:
@@ -184,15 +206,20 @@ def _value(path: Path, model: str, key: str, v: Any) -> Any:
     spec = INPUTS[model]
     if key not in spec:
         raise _err(path, f"unknown input {key!r} for model {model} (known: {', '.join(spec)})")
-    unit, lo, hi, _ = spec[key]
+    unit, lo, hi, default = spec[key]
     if unit == "text":
-        words = TEXT_CHOICES.get(key)
+        words = LANDING_BRAKINGS if key == "braking" and model.endswith("-landing") else TEXT_CHOICES.get(key)
+        if words == SWITCH and isinstance(v, bool):     # a switch as TOML's true/false, as Python's True/False
+            return "on" if v else "off"
         if not isinstance(v, str) or (words is not None and v not in words):
             accepted = f"one of {', '.join(repr(w) for w in words)}" if words else "text"
             raise _err(path, f"{key} = {v!r} is not accepted: give {accepted}")
         return v
+    if isinstance(v, float) and v != v and isinstance(default, float) and default != default:
+        return v            # nan: "not given", the input's default (no engine failure, the ISA day)
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise _err(path, f"{key} = {v!r} must be a finite number [{unit}]")
+        raise _err(path, f"{key} = {v!r} must be a finite number [{unit}]"
+                   + (" (or nan: not given)" if isinstance(default, float) and default != default else ""))
     why = QUANTITIES[key].problem(float(v))
     if why:
         raise _err(path, f"{key} = {v!r} {unit} is {why}")
@@ -339,6 +366,13 @@ def _check_airplane_cases(path: Path, cases: pd.DataFrame, ranges: dict[str, tup
         if len(bad):
             raise _err(path, f"mass_kg = {bad.iloc[0]:.10g} kg (case {bad.index[0]}) is outside "
                              f"[{lo:.10g}, {hi:.10g}] kg ({why})")
+    if "fuel_kg" in cases and "mass_kg" in cases:
+        lo = mass_range(ac)[0]
+        bad = cases[cases["mass_kg"] - cases["fuel_kg"] < lo]       # (NaN: the host's tanks, never refused)
+        if len(bad):
+            raise _err(path, f"fuel_kg = {bad['fuel_kg'].iloc[0]:.10g} kg (case {bad.index[0]}) is not <= mass_kg - "
+                             f"{lo:.10g} = {bad['mass_kg'].iloc[0] - lo:.10g} kg (without its fuel the {ac.label} "
+                             "would weigh less than its operating empty mass)")
     limit = brakes_on_temp_limit(ac) if "brake_temp_c" in cases else None
     if limit is not None:
         limit_c, why = limit - ZERO_C, f"below the {ac.label}'s heat-stack temperature limit"
@@ -349,6 +383,13 @@ def _check_airplane_cases(path: Path, cases: pd.DataFrame, ranges: dict[str, tup
         if len(bad):
             raise _err(path, f"brake_temp_c = {bad.iloc[0]:.10g} C (case {bad.index[0]}) is outside "
                              f"< {limit_c:.1f} C ({why})")
+    if "touchdown_kias" in cases:       # a landing's braking: a setting whose deceleration the file gives
+        from brake_model.apps.landing import check_braking
+        for braking in sorted(set(cases["braking"])):
+            try:
+                check_braking(ac, braking)
+            except ParameterError as exc:
+                raise _err(path, f"braking = {braking!r} is not {exc.valid} ({exc.why})") from None
     for surface in sorted(set(cases["surface"])) if "surface" in cases else []:
         try:
             ac.tire.surface(surface)

@@ -140,13 +140,13 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     at_takeoff = list(sequence)
     e_rto = brake("RTO", x.takeoff_mass, x.v1, x.rto_decel)
     return TurnaroundResult(pd.DataFrame(rows), {
-        "landing_brake_energy_j": e_land, "peak_temp_after_landing_c": peak_landing - ZERO_C,
+        "landing_brake_energy_j": e_land, "peak_brake_temp_after_landing_c": peak_landing - ZERO_C,
         "temp_at_takeoff_c": T_takeoff - ZERO_C, "available_energy_at_takeoff_j": None if budget is None else budget.abe,
-        "vmbe_gs_kt_at_takeoff": None if vmbe is None else vmbe / KT,
-        "v1_gs_kt": x.v1 / KT, "v1_within_vmbe": None if vmbe is None else x.v1 <= vmbe,
+        "vmbe_at_takeoff_gs_kt": None if vmbe is None else vmbe / KT,
+        "rto_brakes_on_gs_kt": x.v1 / KT, "v1_within_vmbe": None if vmbe is None else x.v1 <= vmbe,
         "takeoff_limit_c": x.takeoff_limit - ZERO_C, "below_limit_at_takeoff": T_takeoff <= x.takeoff_limit,
         "ground_cooling_needed_min": wait / 60.0, "turnaround_min": x.turnaround / 60.0,
-        "rto_brake_energy_j": e_rto, "peak_temp_after_rto_c": T - ZERO_C,
+        "rto_brake_energy_j": e_rto, "peak_brake_temp_after_rto_c": T - ZERO_C,
         **_fuse_plugs(ac, x, e_land / n, e_rto / n, at_takeoff),
         "turnaround_end_s": t_turn_end,
         "oxidation_margin_c": oxidation_margin(ac, max(peak_landing, T)),
@@ -193,7 +193,7 @@ def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: flo
             "indicated_peak_after_landing_c": land["indicated_peak_c"],
             "wheel_temp_at_takeoff_c": float(state[hs.W]) - ZERO_C,
             "fuse_plug_temp_at_takeoff_c": float(state[hs.P]) - ZERO_C,
-            "rto_energy_per_brake_j": e_rto, "fuse_plug_peak_after_rto_c": rto["fuse_plug_peak_c"],
+            "rto_brake_energy_per_brake_j": e_rto, "fuse_plug_peak_after_rto_c": rto["fuse_plug_peak_c"],
             "fuse_plug_peak_after_rto_min": rto["fuse_plug_peak_min"],
             "fuse_plug_melts_after_rto": rto["fuse_plug_melts"],
             "fuse_plug_melt_after_rto_min": rto["fuse_plug_melt_min"],

@@ -46,6 +46,25 @@ def in_flag_words(exc: ParameterError, args: argparse.Namespace) -> ParameterErr
     return out
 
 
+def _given_once(parser: Any, args: Any, argv: list[str]) -> None:
+    """Refuse a flag given twice (``--mass-kg 60000 ... --mass-kg 65000``: argparse would take the
+    last without a word), or a switch given both ways, in one line."""
+    import argparse
+    seen: dict[str, str] = {}
+    for tok in argv:
+        if tok == "--":
+            break
+        if not tok.startswith("--"):
+            continue
+        flag = tok.split("=")[0]
+        key = flag.removeprefix("--no-") if flag.startswith("--no-") else flag.removeprefix("--")
+        if key in seen:
+            sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[args.command]
+            twice = "twice" if seen[key] == flag else f"as {seen[key]} and as {flag}"
+            sub.error(f"{flag} is given {twice}: give it once")
+        seen[key] = flag
+
+
 def _unknown(parser: Any, args: Any, extra: list[str]) -> None:
     """Refuse what the command does not know in one line, in the command's name, with the nearest
     of its flags (argparse says only "unrecognized arguments", in the program's name)."""
@@ -68,6 +87,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args, extra = parser.parse_known_args(argv)
         if extra:
             _unknown(parser, args, extra)
+        _given_once(parser, args, sys.argv[1:] if argv is None else list(argv))
     except SystemExit as exc:       # --help (0) or a refused flag (2, its one line printed)
         return int(exc.code or 0)
     forget_created_folders()
@@ -92,6 +112,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+    except OSError as exc:      # a file that could not be written after all (a disk full, a folder gone)
+        where = f" ({exc.filename})" if exc.filename else ""
+        print(f"brake-model {args.command}: error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 1
     return 0
 
 

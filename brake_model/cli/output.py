@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import tempfile
 from pathlib import Path
 from typing import Any, Sequence
 
@@ -88,8 +89,13 @@ def out_file(flag: str, text: str, suffixes: tuple[str, ...]) -> Path:
         except OSError as exc:
             raise ParameterError(flag, text, "-", "a file in a folder that can be created",
                                  f"no folder {parent}: {exc.strerror or exc}") from None
-    if not os.access(parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+    if path.exists() and not os.access(path, os.W_OK):
         raise ParameterError(flag, text, "-", "a writable file", "permission denied")
+    try:        # a file made and removed: the folder takes one (os.access answers yes to root, even in /proc)
+        with tempfile.NamedTemporaryFile(dir=parent, prefix=".brake-model-probe-"):
+            pass
+    except OSError as exc:
+        raise ParameterError(flag, text, "-", "a writable file", f"its folder takes none: {exc.strerror or exc}") from None
     return path
 
 

@@ -296,8 +296,8 @@ def _tools(sub: Any) -> None:
     f.q("wear")
     f.choice("cooling", ("constant", "correlation"), "the constant coefficient --h-w-m2k, or the disc correlation "
              "(C7) plus radiation")
-    f.q("h_w_m2k")
-    f.q("brake_temp_c", help="heat-stack temperature at the start (a parameter of the FMU)")
+    f.q("h_w_m2k", default_text="100, Figure 7; with --cooling constant only")
+    f.q("brake_temp_c", help="heat-stack temperature at the start (a parameter of the FMU; below the heat-stack limit)")
     f.physics("the FMU's brake unit has the paper's physics only")
     _Command(sub, "aircraft", "list the shipped parameter sets and the physics sets each gives", None,
              cmd.cmd_aircraft, aircraft=False)
@@ -309,7 +309,7 @@ def _tools(sub: Any) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from brake_model import __version__
+    from brake_model._version import __version__
     p = Parser(prog="brake-model", description="Airplane brake energy: V_MBE, heat-stack temperatures, RTOs, "
                "landings, brake cooling schedules (after Daidzic 2017). Knots are international knots (1852 m/h). "
                "Every command is a function of the Python API (import brake_model) with the same names.")

@@ -26,7 +26,7 @@ VMBE: list[Row] = [
     ("sigma", "density ratio sigma", "-", ".4f"), ("density_altitude_ft", "density altitude", "ft", ".0f"),
     ("mbe_j", "maximum brake energy at this wear", "J", ".4e"), ("residual_energy_j", "residual energy", "J", ".4e"),
     ("taxi_energy_j", "taxi energy", "J", ".4e"), ("available_energy_j", "available energy (Eq 24)", "J", ".4e"),
-    ("max_brake_temp_c", "heat-stack temperature limit", "C", ".1f"),
+    ("brake_temp_limit_c", "heat-stack temperature limit", "C", ".1f"),
 ]
 
 
@@ -65,6 +65,7 @@ def stop(s: dict[str, Any], model: str) -> list[Row]:
 
 def rto(s: dict[str, Any]) -> list[Row]:
     return [("accelerate_stop_distance_m", "accelerate-stop distance", "m", ".1f"),
+            ("accelerate_stop_distance_with_allowance_m", "  with 2 s at V1 (14 CFR 25.109)", "m", ".1f"),
             ("braking_distance_m", "braking distance (from brakes on)", "m", ".1f"),
             ("stop_time_s", "stop time (from brakes on)", "s", ".2f"),
             ("max_ground_speed_kt", "max ground speed", "kt", ".1f"),
@@ -92,14 +93,14 @@ def landing(s: dict[str, Any]) -> list[Row]:
 
 def turnaround(s: dict[str, Any]) -> list[Row]:
     limit = s["takeoff_limit_c"]
-    return [("peak_temp_after_landing_c", "peak after the landing", "C", ".1f"),
+    return [("peak_brake_temp_after_landing_c", "peak after the landing", "C", ".1f"),
             ("temp_at_takeoff_c", "heat stack at the takeoff", "C", ".1f"),
             ("below_limit_at_takeoff", f"below {limit:g} C at the takeoff", "", "s"),
             ("ground_cooling_needed_min", f"ground cooling needed to reach {limit:g} C", "min", ".1f"),
             ("available_energy_at_takeoff_j", "available brake energy at the takeoff (Eq 24)", "J", ".4e"),
-            ("vmbe_gs_kt_at_takeoff", "V_MBE at the takeoff (ground speed)", "kt", ".1f"),
+            ("vmbe_at_takeoff_gs_kt", "V_MBE at the takeoff (ground speed)", "kt", ".1f"),
             ("v1_within_vmbe", "V1 within V_MBE", "", "s"),
-            ("peak_temp_after_rto_c", "peak after an RTO at V1", "C", ".1f"),
+            ("peak_brake_temp_after_rto_c", "peak after an RTO at V1", "C", ".1f"),
             ("fuse_plug_peak_after_landing_c", "fuse-plug peak after the landing", "C", ".1f"),
             ("fuse_plug_peak_after_rto_c", "fuse-plug peak after the RTO", "C", ".1f"),
             ("fuse_plug_melts_after_rto", "fuse plug melts after the RTO", "", "s"),

@@ -170,7 +170,7 @@ class BrakeGear(Fmi2Slave):
                 ("wheel_speed", "rad/s", "wheel angular speed"),
                 ("brake_pressure", "Pa", "brake pressure"),
                 ("brake_mu", "", "brake friction coefficient (after fade)"),
-                ("brake_energy", "J", "energy into the gear's heat stacks"),
+                ("brake_heat", "J", "heat into the gear's heat stacks (the brake_heat_* of the commands)"),
                 ("tire_slip_energy", "J", "energy dissipated by the gear's tire slip"),
                 ("max_heat_stack_temperature", "K", "hottest heat stack of the gear")]
         real += [(f"heat_stack_temperature_{k + 1}", "K", f"heat-stack temperature of brake {k + 1}") for k in range(n)]
@@ -280,6 +280,6 @@ class BrakeGear(Fmi2Slave):
         for k, t in enumerate(temps):
             setattr(self, f"heat_stack_temperature_{k + 1}", t)
         self.max_heat_stack_temperature = max(temps)
-        self.brake_energy = sum(ws.e_brake for ws in g.wheels)
+        self.brake_heat = sum(ws.e_brake for ws in g.wheels)
         self.tire_slip_energy = sum(ws.e_slip for ws in g.wheels)
         self.anti_skid_release = int(w.mode == "RELEASE")

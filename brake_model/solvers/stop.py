@@ -279,7 +279,8 @@ _WARM = [False]
 def _warm_up() -> None:
     """Compile (or load from numba's cache) the solver once per process (so that a timed run does
     not include it)."""
-    if not _WARM[0]:
+    from brake_model import _jit
+    if not _WARM[0] and _jit.enabled():        # (as plain Python there is nothing to compile)
         _WARM[0] = True
         from brake_model.solvers import stop_solver
         stop_solver.warm_up()

@@ -27,6 +27,7 @@ class Events:
 
     t_fail: float | None = None
     t_v1: float | None = None
+    gs_v1: float = 0.0          #: the ground speed at V1 [m/s]
     t_brakes: float | None = None
     x_brakes: float = 0.0
     cas_brakes: float = 0.0
@@ -72,7 +73,7 @@ class Sequence:
         if ev.t_v1 is None:
             if vc < c.v1 and not c.landing:
                 return False
-            ev.t_v1 = t
+            ev.t_v1, ev.gs_v1 = t, vg
             self.n.pilot_on.set_double_value(1.0)
         since = t - ev.t_v1
         if not self.throttles_idle and since >= p.delay_throttle:

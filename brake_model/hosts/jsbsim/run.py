@@ -243,12 +243,13 @@ class JsbsimRto:
         v_final = self._stop(loop)
         wall = time.perf_counter() - self._wall0
         books = _summary.books(n, seq.ev, E)
+        # the summary of the stop (where it ended, its books), before the hold creeps on the parking brake
+        summary = _summary.summary(ac, c, _summary.Record(gears=gears, ev=seq.ev, books=books, t_end=loop.t, wall=wall,
+                                        steps=loop.steps, E=E, n=n, v_final=v_final))
         for r, mu in zip(n.roll, loop.mu_roll):
             r.set_double_value(mu)      # the co-simulated brakes let go
-        hold_max = self._hold(fdm, n) if c.hold else None
+        summary["hold_max_ground_speed_kt"] = self._hold(fdm, n) if c.hold else None
         hist = _summary.history(ac, gears, loop.rows, loop.S) if c.history else None
-        summary = _summary.summary(ac, c, _summary.Record(gears=gears, ev=seq.ev, books=books, t_end=loop.t, wall=wall,
-                                        steps=loop.steps, E=E, n=n, v_final=v_final, hold_max=hold_max))
         summary["cg_height_at_rest_m"] = run.cg_height if c.start_speed is None else None
         _laws_that_acted(ac, c, float(E[_kernel.E_TMAX]), self._free_rolled)
         return RtoResult(summary, hist)

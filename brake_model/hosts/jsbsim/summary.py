@@ -36,7 +36,6 @@ class Record:
     E: np.ndarray
     n: Nodes
     v_final: float
-    hold_max: float | None
 
 
 def books(n: Nodes, ev: Events, E: np.ndarray) -> dict[str, float]:
@@ -99,6 +98,11 @@ def history(ac: AircraftParameters, gears: list[GearBrakes], rows: list | None, 
     return pd.DataFrame(cols)
 
 
+#: the accelerate-stop distance's allowance: "plus a distance equivalent to 2 seconds at V1"
+#: (14 CFR 25.109(a)(1) and (a)(2), amendment 25-92), at V1's ground speed [s]
+V1_ALLOWANCE_S = 2.0
+
+
 def summary(ac: AircraftParameters, c: RtoConditions, r: Record) -> dict[str, Any]:
     """The run's summary (the keys of `brake-model rto --json`), SI unless a key names its unit."""
     ev, e, n = r.ev, r.books, r.n
@@ -123,6 +127,8 @@ def summary(ac: AircraftParameters, c: RtoConditions, r: Record) -> dict[str, An
     return {
         "aircraft": ac.label, "model": "jsbsim", "host": ac.jsbsim.host,  # type: ignore[union-attr]
         "accelerate_stop_distance_m": None if c.start_speed is not None else x_end,
+        "accelerate_stop_distance_with_allowance_m": None if c.start_speed is not None else
+        x_end + V1_ALLOWANCE_S * ev.gs_v1,
         "braking_distance_m": x_end - ev.x_brakes,
         "stop_time_s": r.t_end - ev.t_brakes,  # type: ignore[operator]
         "max_ground_speed_kt": float(r.E[_kernel.E_VMAX]) / KT,
@@ -149,7 +155,7 @@ def summary(ac: AircraftParameters, c: RtoConditions, r: Record) -> dict[str, An
         "max_lateral_deviation_m": n.max_lateral.get_double_value(),
         # the pilot's differential braking: the largest release of one side's pedal (0: none)
         "max_brake_release": n.max_release.get_double_value(),
-        "hold_max_ground_speed_kt": r.hold_max,
+        "hold_max_ground_speed_kt": None,       # (the run's hold after the stop sets it)
         "final_ground_speed_kt": r.v_final / KT,
         "wall_time_s": r.wall, "steps": r.steps,
     }

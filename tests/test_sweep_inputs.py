@@ -1,0 +1,112 @@
+"""A sweep's inputs in the API's vocabulary: the switches as words or TOML booleans, ``nan`` for
+an input whose default is "not given", the JSBSim model's braking, reverse, fuel and CG, each case
+the `rto` command's own run."""
+import math
+from pathlib import Path
+
+import pytest
+
+from brake_model.apps.sweep_config import load_config
+from brake_model.errors import DataFileError
+
+JSBSIM = """
+[sweep]
+model = "jsbsim"
+aircraft = "B737-400"
+[grid]
+v1_kcas = [130]
+{grid}
+[fixed]
+mass_kg = 60000
+{fixed}
+"""
+
+
+def config(tmp_path: Path, grid: str = "", fixed: str = "") -> Path:
+    p = tmp_path / "cfg.toml"
+    p.write_text(JSBSIM.format(grid=grid, fixed=fixed))
+    return p
+
+
+def test_switches_take_words_and_booleans_alike(tmp_path):
+    cases = load_config(config(tmp_path, 'reverse_thrust = [true, "off"]\nanti_skid = [false, "on"]')).cases
+    assert sorted(zip(cases["reverse_thrust"], cases["anti_skid"])) == sorted(
+        [("on", "off"), ("on", "on"), ("off", "off"), ("off", "on")])
+
+
+@pytest.mark.parametrize("line,needle", [
+    ('reverse_thrust = ["yes"]', "reverse_thrust = 'yes' is not accepted: give one of 'on', 'off'"),
+    ("wind_kt = [nan]", "wind_kt = nan must be a finite number"),
+    ("fuel_kg = [40000]", "fuel_kg = 40000 kg (case 0) is not <= mass_kg"),
+])
+def test_what_a_sweep_refuses(tmp_path, line, needle):
+    with pytest.raises(DataFileError, match=needle.replace("(", r"\(").replace(")", r"\)")):
+        load_config(config(tmp_path, line))
+
+
+def test_nan_is_not_given_where_the_default_is(tmp_path):
+    cases = load_config(config(tmp_path, "vef_kcas = [nan, 120]\ncg_main_share = [nan]")).cases
+    assert [math.isnan(v) for v in cases["vef_kcas"]] == [True, False]
+
+
+@pytest.mark.jsbsim
+def test_a_jsbsim_case_is_the_rto_commands_own():
+    """Autobrake, reverse thrust, a fuel load and a CG in a sweep case: the `rto` run of the same
+    inputs, to the last digit."""
+    pytest.importorskip("jsbsim")
+    import brake_model as bm
+    from brake_model.apps.sweep_cases import run_case
+    x = dict(mass_kg=60_000.0, pressure_altitude_ft=0.0, oat_c=float("nan"), wind_kt=0.0, slope_pct=0.0, wear=0.0,
+             brake_temp_c=100.0, surface="dry", v1_kcas=130.0, vef_kcas=float("nan"), braking="autobrake",
+             anti_skid="on", reverse_thrust="on", fuel_kg=8_000.0, cg_main_share=0.9)
+    outputs = ("accelerate_stop_distance_m", "brake_energy_worst_brake_j", "peak_brake_temp_c")
+    row = run_case("jsbsim", ("B737-400", "best-estimate"), x, outputs)
+    s = bm.rto("B737-400", mass_kg=60_000.0, v1_kcas=130.0, braking="autobrake", reverse_thrust=True,
+               fuel_kg=8_000.0, cg_main_share=0.9).summary
+    plain = bm.rto("B737-400", mass_kg=60_000.0, v1_kcas=130.0).summary
+    assert row["status"] == "ok", row["error"]
+    for k in outputs:
+        assert row[k] == s[k], k
+    # the reverse took a share of the stop: less energy into the brakes than without it
+    assert s["brake_energy_worst_brake_j"] < plain["brake_energy_worst_brake_j"]
+
+
+LANDING = """
+[sweep]
+model = "{model}"
+aircraft = "{aircraft}"
+[grid]
+braking = {braking}
+[fixed]
+mass_kg = 60000
+touchdown_kias = 135
+"""
+
+
+@pytest.mark.parametrize("model,api_model", [("point-mass-landing", "point-mass"),
+                                             pytest.param("jsbsim-landing", "jsbsim", marks=pytest.mark.jsbsim)])
+def test_a_landing_case_is_the_landing_commands_own(tmp_path, model, api_model):
+    """A landing sweep's case (autobrake 2, reverse thrust, the soak asked for): `landing`'s run of
+    the same inputs, to the last digit."""
+    if api_model == "jsbsim":
+        pytest.importorskip("jsbsim")
+    import brake_model as bm
+    from brake_model.apps.sweep_cases import run_case
+    p = tmp_path / "cfg.toml"
+    p.write_text(LANDING.format(model=model, aircraft="B737-800", braking='["autobrake-2"]'))
+    cfg = load_config(p)
+    x = dict(cfg.cases.iloc[0], reverse_thrust="on")
+    outputs = ("braking_distance_m", "brake_energy_worst_brake_j", "peak_brake_temp_c", "fuse_plug_margin_j")
+    row = run_case(model, ("B737-800", cfg.physics), x, outputs)
+    s = bm.landing("B737-800", mass_kg=60_000, touchdown_kias=135, braking="autobrake-2", reverse_thrust=True,
+                   model=api_model).summary
+    assert row["status"] == "ok", row["error"]
+    for k in outputs:
+        assert row[k] == s[k], k
+
+
+def test_a_landing_sweep_refuses_a_setting_the_airplane_lacks(tmp_path):
+    p = tmp_path / "cfg.toml"
+    p.write_text(LANDING.format(model="point-mass-landing", aircraft="A320", braking='["max-manual", "autobrake-3"]'))
+    with pytest.raises(DataFileError, match="braking = 'autobrake-3' is not one of max-manual, autobrake-"):
+        load_config(p)
