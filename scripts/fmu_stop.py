@@ -78,7 +78,7 @@ def main() -> None:
         np.savez(a.record, columns=np.array(["time_s", "ground_speed_mps", "normal_load_n", "ambient_k", *OUTPUTS]),
                  rows=np.array(rows))
     print(json.dumps({"steps": len(rows), "stop_time_s": t, "braking_distance_m": x, "peak_temp_k": peak,
-                      "brake_energy_j": rows[-1][7], "tire_slip_energy_j": rows[-1][8],
+                      "brake_heat_j": rows[-1][7], "tire_slip_energy_j": rows[-1][8],
                       "kinetic_energy_j": 0.5 * m * (a.speed_kt * KT) ** 2,
                       "us_per_step": wall / len(rows) * 1e6}))
     _exit()

@@ -142,13 +142,14 @@ def sweep_config_example() -> str:
     return "```toml\n" + textwrap.dedent(block).strip("\n") + "\n```"
 
 
-def _default_text(name: str, unit: str, default: Any) -> str:
+def _default_text(name: str, unit: str, default: Any, model: str = "") -> str:
     if default is None:
         return "**required**"
     if isinstance(default, float) and math.isnan(default):
-        return {"oat_c": "the ISA day (NaN in the dataset)",
-                "brake_temp_c": "the parameter set's MBE reference temperature (NaN in the dataset)",
-                "vef_kcas": "no engine failure (NaN in the dataset)"}.get(name, "from the conditions (NaN)")
+        brake = "the OAT" if model.endswith("-landing") else "the parameter set's MBE reference temperature"
+        return {"oat_c": "the ISA day", "brake_temp_c": brake, "vef_kcas": "no engine failure",
+                "fuel_kg": "the host's tank contents", "cg_main_share": "the parameter set's"
+                }.get(name, "from the conditions") + " (NaN in the dataset)"
     if unit == "text":
         return f'`"{default}"`'
     return _g(default)
@@ -163,7 +164,7 @@ def sweep_models() -> str:
         rows = []
         for name, (unit, _lo, _hi, default) in spec.items():
             rng = QUANTITIES[name].range_text() if name in QUANTITIES else "text"
-            rows.append([f"`{name}`", unit, rng, _default_text(name, unit, default)])
+            rows.append([f"`{name}`", unit, rng, _default_text(name, unit, default, model)])
         outs = [[f"`{o}`", unit_of(o), "yes"] for o in sweep_config.OUTPUTS[model]]
         outs += [[f"`{o}`", unit_of(o), "when asked for in `outputs`"] for o in sweep_config.OPTIONAL_OUTPUTS[model]]
         parts.append(f"### `model = \"{model}\"`\n\nPhysics set unless the config names one: "

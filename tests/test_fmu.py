@@ -79,7 +79,7 @@ def test_stop_driven_by_fmpy_equals_the_cosimulation_step(fmu_path, b737, tmp_pa
                                    "brake_heat", "tire_slip_energy", "slip", "brake_pressure")]
         assert got == pytest.approx(want, rel=1e-9, abs=1e-9)
     assert 1500 < summary["steps"] < 3000                        # a stop of 13-25 s
-    absorbed = 2 * (summary["brake_energy_j"] + summary["tire_slip_energy_j"])   # both gears
+    absorbed = 2 * (summary["brake_heat_j"] + summary["tire_slip_energy_j"])   # both gears
     assert absorbed == pytest.approx(summary["kinetic_energy_j"], rel=0.01)      # less the bearings and wheels
     assert rows[:, c["anti_skid_release"]].max() == 1           # the anti-skid worked
 

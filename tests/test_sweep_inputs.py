@@ -45,8 +45,9 @@ def test_what_a_sweep_refuses(tmp_path, line, needle):
 
 
 def test_nan_is_not_given_where_the_default_is(tmp_path):
-    cases = load_config(config(tmp_path, "vef_kcas = [nan, 120]\ncg_main_share = [nan]")).cases
-    assert [math.isnan(v) for v in cases["vef_kcas"]] == [True, False]
+    cases = load_config(config(tmp_path, "vef_kcas = [nan, 120]\ncg_main_share = [nan, 0.9]")).cases
+    assert sorted(math.isnan(v) for v in cases["vef_kcas"]) == [False, False, True, True]
+    assert sorted(math.isnan(v) for v in cases["cg_main_share"]) == [False, False, True, True]
 
 
 @pytest.mark.jsbsim
@@ -110,3 +111,21 @@ def test_a_landing_sweep_refuses_a_setting_the_airplane_lacks(tmp_path):
     p.write_text(LANDING.format(model="point-mass-landing", aircraft="A320", braking='["max-manual", "autobrake-3"]'))
     with pytest.raises(DataFileError, match="braking = 'autobrake-3' is not one of max-manual, autobrake-"):
         load_config(p)
+
+
+def test_a_dataset_of_another_version_is_not_resumed(tmp_path):
+    """One dataset, one version: a resume by another version of the package would mix rows that
+    two versions computed (a mended bug, a renamed output) without a word."""
+    import json
+    from brake_model.apps.sweep import run_sweep
+    from brake_model.errors import BrakeModelError
+    p = tmp_path / "cfg.toml"
+    p.write_text('[sweep]\nmodel = "analytic"\n[grid]\nmass_kg = [50000, 60000]\n')
+    out = tmp_path / "out"
+    run_sweep(load_config(p), out, workers=1, limit=1, progress=False)
+    meta = json.loads((out / "_sweep.json").read_text())
+    (out / "_sweep.json").write_text(json.dumps(dict(meta, brake_model_version="0.2.0")))
+    with pytest.raises(BrakeModelError, match="holds results of brake-model 0.2.0, this is .*choose another --out"):
+        run_sweep(load_config(p), out, workers=1, progress=False)
+    (out / "_sweep.json").write_text(json.dumps(meta))
+    assert run_sweep(load_config(p), out, workers=1, progress=False).ran == 1     # its own version resumes

@@ -26,12 +26,12 @@ def test_turnaround_energy_and_cooling(b737):
                                            v1=140 * KT, turnaround=4 * 3600.0)).summary
     short = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
                                             v1=140 * KT, turnaround=10 * 60.0)).summary
-    assert long["temp_at_takeoff_c"] < short["temp_at_takeoff_c"]
+    assert long["brake_temp_at_takeoff_c"] < short["brake_temp_at_takeoff_c"]
     assert long["available_energy_at_takeoff_j"] > short["available_energy_at_takeoff_j"]
     assert long["vmbe_at_takeoff_gs_kt"] > short["vmbe_at_takeoff_gs_kt"]
     air = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
                                           v1=140 * KT, turnaround=10 * 60.0, cooling="airborne")).summary
-    assert air["temp_at_takeoff_c"] < short["temp_at_takeoff_c"]      # gear-down cooling is faster
+    assert air["brake_temp_at_takeoff_c"] < short["brake_temp_at_takeoff_c"]      # gear-down cooling is faster
     assert short["below_limit_at_takeoff"] is False and short["ground_cooling_needed_min"] > 10
     assert short["v1_within_vmbe"] is True
     # the fuse plug after the RTO: the hotter start of the short turnaround leaves less margin, and
@@ -45,9 +45,9 @@ def test_turnaround_energy_and_cooling(b737):
     # peaked at it, its margin minus the RTO's whole energy)
     none = run_turnaround(b737, Turnaround(landing_mass=55_000.0, landing_speed=135 * KT, takeoff_mass=62_000.0,
                                            v1=140 * KT, turnaround=0.0)).summary
-    assert none["fuse_plug_peak_after_rto_c"] < none["temp_at_takeoff_c"]
+    assert none["fuse_plug_peak_after_rto_c"] < none["brake_temp_at_takeoff_c"]
     assert none["fuse_plug_margin_after_rto_j"] > -none["rto_brake_energy_per_brake_j"]
-    assert none["fuse_plug_temp_at_takeoff_c"] < none["temp_at_takeoff_c"]
+    assert none["fuse_plug_temp_at_takeoff_c"] < none["brake_temp_at_takeoff_c"]
     if none["fuse_plug_melts_after_rto"]:
         assert none["fuse_plug_melt_after_rto_min"] > 1.0
     # the wheel keeps warming for many minutes after the landing (it lags the stack): the plug is

@@ -30,7 +30,8 @@ def soak_after(ac: Any, summary: dict[str, Any], start_temp: float, oat: float |
                wear: float, history: bool) -> dict[str, Any]:
     """The heat soak on the ground after a stop (:func:`brake_model.solvers.heat_soak.after_hottest_brake`:
     its hottest brake by the summary's per-brake heat and brake energy), the stacks at ``start_temp``
-    [K] at brake release, at the OAT [K] (None: ISA); with ``history`` its "soak_history" DataFrame."""
+    [K] at the stop's start (an RTO's brake release, the stacks cooling on the roll; a stop's brakes
+    on), at the OAT [K] (None: ISA); with ``history`` its "soak_history" DataFrame."""
     from brake_model.laws import atmosphere
     from brake_model.solvers.heat_soak import after_hottest_brake, brakes_on_temp
     oat_k = float(atmosphere.isa_temperature(pressure_altitude)) if oat is None else oat
@@ -83,7 +84,8 @@ def recorded(fn: Callable[..., Any]) -> Callable[..., Any]:
     import inspect
     open_keywords = bool(code.co_flags & inspect.CO_VARKEYWORDS)      # a **options function checks its own
 
-    required = [n for n in order[1:] if n not in defaults]
+    # a number or a switch that cannot be None: the required ones and those whose default is not None
+    not_none = [n for n in order[1:] if n not in defaults or defaults[n] is not None]
 
     def wrapper(*args: Any, **kw: Any) -> Any:
         unknown = [] if open_keywords else sorted(set(kw) - set(order))
@@ -91,7 +93,7 @@ def recorded(fn: Callable[..., Any]) -> Callable[..., Any]:
             refuse_keyword(fn.__name__, unknown[0], order[1:])
         if "physics" in order and "physics" not in kw:
             kw["physics"] = _own_physics(args[0] if args else kw.get(first), defaults.get("physics"))
-        for name in required:           # a required number given as None: refused as any other non-number
+        for name in not_none:           # None given for one: refused as any other non-number
             if name in kw and kw[name] is None:
                 from brake_model.api._inputs import refuse_none
                 refuse_none(name)

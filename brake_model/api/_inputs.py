@@ -37,7 +37,7 @@ def si(name: str, value: float | None) -> Any:
 def choice(name: str, value: Any, choices: tuple[str, ...]) -> str:
     """A keyword whose value is one of ``choices``."""
     if not isinstance(value, str) or value not in choices:
-        raise ParameterError(name, value if isinstance(value, str) else repr(value), "-", "one of " + ", ".join(choices))
+        raise ParameterError(name, value if isinstance(value, str) else Shown(value), "-", "one of " + ", ".join(choices))
     return value
 
 
@@ -77,7 +77,7 @@ def airplane(aircraft: str | AircraftParameters, physics: str) -> AircraftParame
                                  f"the parameter set given was loaded in the {aircraft.physics.name} physics set")
         return aircraft
     if not isinstance(aircraft, str):
-        raise ParameterError("aircraft", repr(aircraft), "-", "an ID, ID:variant, a path or a loaded parameter set")
+        raise ParameterError("aircraft", Shown(aircraft), "-", "an ID, ID:variant, a path or a loaded parameter set")
     return load_aircraft(aircraft, physics=physics)
 
 
@@ -111,7 +111,7 @@ def check_brakes_on_temp(ac: AircraftParameters, temp: float | None, name: str =
 def check_surface(ac: AircraftParameters, surface: Any) -> str:
     """One of the airplane's tire curves."""
     if not isinstance(surface, str):
-        raise ParameterError("surface", repr(surface), "-", "a surface's name")
+        raise ParameterError("surface", Shown(surface), "-", "a surface's name")
     ac.require("tire")
     try:
         ac.tire.surface(surface)  # type: ignore[union-attr]

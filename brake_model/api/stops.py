@@ -10,14 +10,13 @@ from typing import TYPE_CHECKING, Any, Callable
 from brake_model.api import _inputs as inp
 from brake_model.api._common import recorded, refuse_keyword, soak_after, tracked
 from brake_model.api.results import Result
-from brake_model.errors import ParameterError
+from brake_model.errors import ParameterError, Shown
 from brake_model.units import ZERO_C
 from brake_model.vocabulary import LANDING_BRAKINGS
 
 if TYPE_CHECKING:
     from brake_model.params import AircraftParameters
 
-#: the brakings of a landing: maximum manual, or an autobrake setting the parameter file gives
 
 
 def _limit_c(ac: AircraftParameters) -> float | None:
@@ -137,14 +136,15 @@ DYNAMIC_KEYWORDS = {"braking": "autobrake", "anti_skid": True, "surface": "dry",
 def stop(aircraft: str | AircraftParameters, *, mass_kg: float, brakes_on_gs_kt: float | None = None,
          brakes_on_gs_mps: float | None = None, model: str = "analytic", decel_mps2: float = 5.6, wear: float = 0.0,
          brake_temp_c: float = 126.85, oat_c: float | None = None, brake_ambient_c: float = 76.85,
-         h_w_m2k: float = 100.0, slope_pct: float = 0.0, physics: str = "paper", history: bool = False,
+         h_w_m2k: float | None = None, slope_pct: float = 0.0, physics: str = "paper", history: bool = False,
          soak_history: bool = False, **dynamic: Any) -> Result:
     """One stop from a brakes-on ground speed (``brakes_on_gs_kt`` or ``brakes_on_gs_mps``):
     ``model`` "analytic", the paper's constant-deceleration thermal solution (C11) at
-    ``decel_mps2`` with the combined cooling coefficient ``h_w_m2k`` in air at ``brake_ambient_c``
-    (defaults: the paper's Figure 7), or "dynamic", its full nonlinear model, which takes
+    ``decel_mps2`` with the combined cooling coefficient ``h_w_m2k`` (None: 100 W/(m^2 K)) in air at
+    ``brake_ambient_c`` (defaults: the paper's Figure 7), or "dynamic", its full nonlinear model, which takes
     ``braking`` ("autobrake" at ``decel_mps2``, or "max-manual"), ``anti_skid``, ``surface``,
-    ``thermal`` ("lumped" or "1d"), ``cooling`` ("constant" or "correlation"), ``per_wheel`` and
+    ``thermal`` ("lumped" or "1d"), ``cooling`` ("constant" at ``h_w_m2k``, or "correlation", which
+    makes its own coefficient and takes no ``h_w_m2k``), ``per_wheel`` and
     ``solver`` ("compiled" or "solve_ivp"). Summary: the keys of ``brake-model stop --json``."""
     from brake_model.api import _stop_models as sm
 
@@ -163,12 +163,17 @@ def stop(aircraft: str | AircraftParameters, *, mass_kg: float, brakes_on_gs_kt:
         inp.check_brakes_on_temp(ac, temp)
         common = dict(mass=mass, v0=v0, decel=inp.si("decel_mps2", decel_mps2), wear=inp.si("wear", wear),
                       brake_temp=temp, oat=inp.si("oat_c", oat_c), ambient=inp.si("brake_ambient_c", brake_ambient_c),
-                      alpha=inp.si("h_w_m2k", h_w_m2k), slope=inp.si("slope_pct", slope_pct))
+                      alpha=inp.si("h_w_m2k", 100.0 if h_w_m2k is None else h_w_m2k),
+                      slope=inp.si("slope_pct", slope_pct))
+        if dynamic.get("cooling") == "correlation" and h_w_m2k is not None:
+            raise ParameterError("h_w_m2k", Shown(h_w_m2k), "-", "only with cooling='constant'",
+                                 "the correlation (C7) makes its own coefficient")
         keep = (inp.switch("history", history), inp.switch("soak_history", soak_history))
         if inp.choice("model", model, ("analytic", "dynamic")) == "analytic":
             if dynamic:
                 name = sorted(dynamic)[0]
-                raise ParameterError(name, str(dynamic[name]), "-", "only with model='dynamic'",
+                given = dynamic[name]
+                raise ParameterError(name, given if isinstance(given, str) else Shown(given), "-", "only with model='dynamic'",
                                      "the analytic stop (C11) has a constant deceleration: no tires, brake units "
                                      "or solver")
             return sm.analytic(ac, common, keep)

@@ -201,6 +201,11 @@ def _check_meta(out: Path, cfg: SweepConfig) -> None:
         if digest != cfg.digest:
             raise BrakeModelError(f"{out} holds the results of another sweep config (digest {digest}, "
                                   f"this one {cfg.digest}); choose another --out")
+        from brake_model._version import __version__
+        made_by = m.get("brake_model_version")
+        if made_by != __version__:      # its rows and this version's would differ: one dataset, one version
+            raise BrakeModelError(f"{out} holds results of brake-model {made_by or 'before 0.3.0'}, this is "
+                                  f"{__version__}: a resume would mix the two versions' rows; choose another --out")
     else:
         _write_meta(out, cfg)
 

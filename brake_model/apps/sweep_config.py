@@ -100,7 +100,7 @@ OUTPUTS: dict[str, tuple[str, ...]] = {
 OPTIONAL_OUTPUTS: dict[str, tuple[str, ...]] = {
     "analytic": (), "dynamic": ("kinetic_energy_at_brakes_on_j",), "jsbsim-vmbe": (),
     "jsbsim-landing": _LANDING_MORE, "point-mass-landing": _LANDING_MORE,
-    "jsbsim": ("accelerate_stop_distance_with_allowance_m", "hold_max_ground_speed_kt", "max_lateral_deviation_m", "engine_failure_time_s", "energy_brakes_j",
+    "jsbsim": ("accelerate_stop_distance_with_allowance_m", "brake_temp_at_brakes_on_c", "hold_max_ground_speed_kt", "max_lateral_deviation_m", "engine_failure_time_s", "energy_brakes_j",
                "energy_tire_slip_j", "brakes_on_gs_kt", "kinetic_energy_at_brakes_on_j", "steps",
                "fuse_plug_margin_j", "fuse_plug_lowest_melting_energy_j", "fuse_plug_peak_c", "fuse_plug_peak_min", "fuse_plug_margin_c",
                "indicated_peak_c", "indicated_peak_min"),
@@ -326,7 +326,7 @@ def _check_relations(path: Path, cases: pd.DataFrame) -> None:
         bad = cases[cases["vef_kcas"] > cases["v1_kcas"]]       # (NaN: no engine failure, never refused)
         if len(bad):
             i = bad.index[0]
-            raise _err(path, f"vef_kcas = {bad['vef_kcas'].iloc[0]:.10g} KCAS (case {i}) is outside <= v1_kcas = "
+            raise _err(path, f"vef_kcas = {bad['vef_kcas'].iloc[0]:.10g} KCAS (case {i}) is not <= v1_kcas = "
                              f"{bad['v1_kcas'].iloc[0]:.10g} KCAS (the engine fails before the decision speed)")
 
 
@@ -381,7 +381,7 @@ def _check_airplane_cases(path: Path, cases: pd.DataFrame, ranges: dict[str, tup
                              f"{ranges['brake_temp_c'][1]:g}] C leaves < {limit_c:.1f} C ({why})")
         bad = cases["brake_temp_c"][cases["brake_temp_c"] >= limit_c]
         if len(bad):
-            raise _err(path, f"brake_temp_c = {bad.iloc[0]:.10g} C (case {bad.index[0]}) is outside "
+            raise _err(path, f"brake_temp_c = {bad.iloc[0]:.10g} C (case {bad.index[0]}) is not "
                              f"< {limit_c:.1f} C ({why})")
     if "touchdown_kias" in cases:       # a landing's braking: a setting whose deceleration the file gives
         from brake_model.apps.landing import check_braking

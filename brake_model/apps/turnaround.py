@@ -141,7 +141,7 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     e_rto = brake("RTO", x.takeoff_mass, x.v1, x.rto_decel)
     return TurnaroundResult(pd.DataFrame(rows), {
         "landing_brake_energy_j": e_land, "peak_brake_temp_after_landing_c": peak_landing - ZERO_C,
-        "temp_at_takeoff_c": T_takeoff - ZERO_C, "available_energy_at_takeoff_j": None if budget is None else budget.abe,
+        "brake_temp_at_takeoff_c": T_takeoff - ZERO_C, "available_energy_at_takeoff_j": None if budget is None else budget.abe,
         "vmbe_at_takeoff_gs_kt": None if vmbe is None else vmbe / KT,
         "rto_brakes_on_gs_kt": x.v1 / KT, "v1_within_vmbe": None if vmbe is None else x.v1 <= vmbe,
         "takeoff_limit_c": x.takeoff_limit - ZERO_C, "below_limit_at_takeoff": T_takeoff <= x.takeoff_limit,

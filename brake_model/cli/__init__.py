@@ -113,6 +113,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:
         return 0
     except OSError as exc:      # a file that could not be written after all (a disk full, a folder gone)
+        remove_created_folders()
         where = f" ({exc.filename})" if exc.filename else ""
         print(f"brake-model {args.command}: error: {exc.strerror or exc}{where}", file=sys.stderr)
         return 1

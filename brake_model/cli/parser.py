@@ -119,7 +119,7 @@ def _stop(sub: Any) -> None:
     c.q("brake_temp_c", default_text=f"{c.defaults['brake_temp_c']:g}, Figure 7")
     c.q("oat_c", help="outside air temperature (the dynamic model's atmosphere)", default_text="ISA")
     c.q("brake_ambient_c", default_text=f"{c.defaults['brake_ambient_c']:g}, the paper's Figure 7")
-    c.q("h_w_m2k", default_text=f"{c.defaults['h_w_m2k']:g}, Figure 7")
+    c.q("h_w_m2k", default_text="100, Figure 7; with --cooling constant only")
     c.q("slope_pct")
     c.choice("model", ("analytic", "dynamic"), "the analytic constant-deceleration solution (C11) or the full "
              "nonlinear model")

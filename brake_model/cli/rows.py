@@ -94,7 +94,7 @@ def landing(s: dict[str, Any]) -> list[Row]:
 def turnaround(s: dict[str, Any]) -> list[Row]:
     limit = s["takeoff_limit_c"]
     return [("peak_brake_temp_after_landing_c", "peak after the landing", "C", ".1f"),
-            ("temp_at_takeoff_c", "heat stack at the takeoff", "C", ".1f"),
+            ("brake_temp_at_takeoff_c", "heat stack at the takeoff", "C", ".1f"),
             ("below_limit_at_takeoff", f"below {limit:g} C at the takeoff", "", "s"),
             ("ground_cooling_needed_min", f"ground cooling needed to reach {limit:g} C", "min", ".1f"),
             ("available_energy_at_takeoff_j", "available brake energy at the takeoff (Eq 24)", "J", ".4e"),

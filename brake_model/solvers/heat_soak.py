@@ -22,6 +22,7 @@ SI units.
 """
 from __future__ import annotations
 
+import hashlib
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -371,6 +372,7 @@ def ground_phase(duration: float, oat: float, pressure_altitude: float = 0.0) ->
 
 
 _MELT_CACHE: dict[tuple, float | None] = {}
+MELT_CACHE_SIZE = 4096          #: the entries kept (each a digest of the set, the conditions, a value)
 
 
 def melting_energy(ac: AircraftParameters, start_temp: float, oat: float, pressure_altitude: float = 0.0,
@@ -379,12 +381,14 @@ def melting_energy(ac: AircraftParameters, start_temp: float, oat: float, pressu
     the brake at ``start_temp`` [K] before the stop (kept per airplane and conditions: a sweep asks
     for it case after case)."""
     from brake_model.params.tracking import reads_of, replay
-    # the whole set in the key (a set changed by AircraftParameters.replace has the file's path),
+    # a digest of the whole set in the key (a set changed by AircraftParameters.replace has the file's path),
     # and the fields read kept with the value (a hit reports them used)
-    key = (repr(ac), round(start_temp, 6), round(oat, 6), round(pressure_altitude, 3), wear, duration)
+    key = (hashlib.sha256(repr(ac).encode()).digest(), round(start_temp, 6), round(oat, 6), round(pressure_altitude, 3), wear, duration)
     if key not in _MELT_CACHE:
         with reads_of() as r:
             value = lowest_melting_energy(ac, [ground_phase(duration, oat, pressure_altitude)], start_temp, wear)
+        if len(_MELT_CACHE) >= MELT_CACHE_SIZE:         # a long-lived worker's sweep: the oldest goes
+            del _MELT_CACHE[next(iter(_MELT_CACHE))]
         _MELT_CACHE[key] = (value, r.reads)
     value, reads = _MELT_CACHE[key]
     replay(reads, ac)
