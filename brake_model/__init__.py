@@ -25,6 +25,11 @@ _API = ("vmbe", "stop", "rto", "landing", "turnaround", "cooling", "cooling_sche
 __all__ = ["BrakeModelError", "DataFileError", "ParameterError", "SolverError", *_API]
 
 
+def __dir__() -> list[str]:
+    """The package's names with the API's (imported on first use, so that completion sees them)."""
+    return sorted({*globals(), *_API})
+
+
 def __getattr__(name: str) -> Any:
     if name in _API:
         from brake_model import api

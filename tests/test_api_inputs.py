@@ -87,3 +87,29 @@ def test_every_result_records_the_version_that_made_it():
     version = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())["project"]["version"]
     r = bm.stop("B737-400", mass_kg=60_000, brakes_on_gs_kt=120, history=True)
     assert r.summary["brake_model_version"] == r.history.attrs["brake_model_version"] == bm.__version__ == version
+
+
+def test_a_result_names_the_values_it_rests_on_that_no_one_published():
+    """assumed_parameters: the fields the computation read whose source in the file is marked
+    assumed (the 747-400's heat sink, its rating); calibrated_parameters likewise; the paper's
+    B737-400 relation reads only published values."""
+    from brake_model.params import load_aircraft
+    s = bm.vmbe("B747-400", mass_kg=300_000).summary
+    assert {"heat_stack.mass_per_brake_kg", "airplane.design_mbe_ft_lbf"} <= set(s["assumed_parameters"])
+    src = load_aircraft("B747-400").sources
+    assert all(src[f].startswith("assumed") for f in s["assumed_parameters"])
+    assert not set(s["assumed_parameters"]) & set(s["unused_parameters"])
+    assert bm.vmbe("B737-400", mass_kg=60_000).summary["assumed_parameters"] == []
+    cal = bm.stop("B737-800", mass_kg=60_000, brakes_on_gs_kt=120, physics="best-estimate").summary
+    ps = load_aircraft("B737-800", physics="best-estimate").sources
+    assert cal["calibrated_parameters"] and all(
+        (ps.get(f"physics.best-estimate.{f}") or ps[f]).startswith("calibrated") for f in cal["calibrated_parameters"])
+
+
+def test_the_report_says_what_made_a_file(tmp_path):
+    from brake_model.apps.report import write_report
+    r = bm.stop("B737-400", mass_kg=60_000, brakes_on_gs_kt=120, history=True)
+    path = r.write_history(tmp_path / "h.parquet")
+    write_report(path, tmp_path / "rep")
+    md = (tmp_path / "rep" / "report.md").read_text()
+    assert f"Made by aircraft B737-400, physics paper, model analytic, brake_model_version {bm.__version__}" in md

@@ -59,5 +59,6 @@ def test_cooling_schedule_template_escapes(tmp_path):
     page = render("cooling_schedule.html.j2", title=HOSTILE, model="point-mass", physics="best-estimate",
                   criterion="fuse plugs", no_special_procedure_max_mftlb="16.0", caution_from="16.0", caution_to="30.0",
                   fuse_plug_melt_from_mftlb="30.0", wind_rule="per 10 kt", taxi_per_mile=0.42, taxi_profile=HOSTILE,
-                  tables=[{"title": "adjusted energy", "table": table(pd.DataFrame({"oat_c": [HOSTILE]}))}])
-    assert "<script>" not in page and page.count(ESCAPED) == 4 and "0.42 million ft-lb per brake per statute mile" in page
+                  tables=[{"title": "adjusted energy", "table": table(pd.DataFrame({"oat_c": [HOSTILE]}))}],
+                  version=HOSTILE, assumed=[HOSTILE], calibrated=[], conditions=None)
+    assert "<script>" not in page and page.count(ESCAPED) == 6 and "0.42 million ft-lb per brake per statute mile" in page

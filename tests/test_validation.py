@@ -22,7 +22,7 @@ def test_quick_validation_passes(quick):
     r, out = quick
     assert r.returncode == 0, r.stdout + r.stderr
     s = pd.read_csv(out / "summary.csv")
-    assert list(s.columns) == ["item", "reference_value", "model_value", "unit", "rel_error", "tolerance", "criterion",
+    assert list(s.columns) == ["figure", "item", "reference_value", "model_value", "unit", "rel_error", "tolerance", "criterion",
                                "passed", "basis", "known_deviation", "note"]
     known = s["known_deviation"].fillna("") != ""
     assert len(s) >= 30 and (s["passed"] | known).all()

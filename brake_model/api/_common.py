@@ -21,6 +21,9 @@ def tracked(run: Callable[[], Any]) -> Any:
         with track_use() as use:
             result = run()
             result.summary["unused_parameters"] = use.unused()
+            # what the result rests on: the values read that no one published, and the fitted ones
+            result.summary["assumed_parameters"] = use.marked("assumed")
+            result.summary["calibrated_parameters"] = use.marked("calibrated")
         return result
     finally:
         _DEPTH[0] -= 1

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any, Callable
 from brake_model.api import _inputs as inp
 from brake_model.api._common import recorded, tracked
 from brake_model.api.results import Result
-from brake_model.errors import ParameterError
+from brake_model.errors import ParameterError, Shown
 from brake_model.units import ZERO_C
 
 if TYPE_CHECKING:
@@ -64,9 +64,13 @@ class ScheduleResult(Result):
     :meth:`write` its files (CSV, PNG, HTML, JSON), ``plot()`` its picture."""
 
     def tables(self) -> dict[str, Any]:
-        """The reference energy (long form), the adjusted energy and the cooling table."""
+        """The reference energy (long form), the adjusted energy and the cooling table, each with
+        its columns' units, the schedule's aircraft, physics and model and the version in ``attrs``."""
+        from brake_model.api.results import with_units
         from brake_model.apps.schedule_files import schedule_tables
-        return schedule_tables(self.summary)
+        s = self.summary
+        return {name: with_units(df, **{k: df.attrs.get(k, s.get(k)) for k in ("aircraft", "physics", "model")})
+                for name, df in schedule_tables(s).items()}
 
     def write(self, out: str | Path) -> list[Path]:
         """Write the schedule's files into the folder ``out`` (created); returns their paths."""
@@ -84,6 +88,8 @@ class ScheduleResult(Result):
         return self.write_history(path)
 
     def plot(self, path: str | Path | None = None) -> Any:
+        """The schedule's chart (cooling_schedule.png's matplotlib Figure); saved to ``path`` (PNG)
+        when given."""
         from brake_model.apps.schedule_files import schedule_figure
         fig = schedule_figure(self.summary, self.title)
         if path is not None:
@@ -99,20 +105,24 @@ def cooling_schedule(aircraft: str | AircraftParameters, *, model: str = "point-
     reference energy of the RTO by mass, OAT, altitude and brakes-on speed, the adjusted energy of
     each event, the cooling times, the zones; the stops through the ``model`` ("point-mass" or
     "jsbsim"), on ``workers`` local Dask worker processes (1: in this process). ``progress(n)``
-    returns a function called once per stop. Summary: ``brake-model cooling-schedule --json``."""
+    returns a function called once per stop (the command line's is a tqdm bar). ``adjusted`` off
+    leaves out the adjusted-energy table (its landings: most of the stops). Summary: ``brake-model
+    cooling-schedule --json``."""
     from brake_model.apps import flags
     from brake_model.apps.schedule import build_schedule
 
     def run() -> ScheduleResult:
         ac = inp.airplane(aircraft, physics)
-        if isinstance(workers, bool) or not isinstance(workers, int):
-            raise ParameterError("workers", repr(workers), "-", "a whole number")
         flags.check_workers(workers)
+        if progress is not None and not callable(progress):
+            raise ParameterError("progress", Shown(progress), "-", "None or a function of the stop count that returns "
+                                 "a function called once per stop")
         m = inp.choice("model", model, ("point-mass", "jsbsim"))
         spec = aircraft if isinstance(aircraft, str) else None
         if workers > 1 and spec is None:
             raise ParameterError("aircraft", "(a loaded parameter set)", "-", "an ID, ID:variant or a path",
                                  "the worker processes load the parameter set themselves")
-        sched = build_schedule(ac, m, progress=progress, workers=workers, aircraft=spec, adjusted=adjusted)
+        sched = build_schedule(ac, m, progress=progress, workers=workers, aircraft=spec,
+                               adjusted=inp.switch("adjusted", adjusted))
         return ScheduleResult("cooling-schedule", sched, f"{ac.display_name} ({m} model, {ac.physics.name} physics)")
     return tracked(run)

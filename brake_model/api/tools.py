@@ -43,9 +43,9 @@ def fmu(aircraft: str | AircraftParameters, *, out: str | Path, variant: str | N
         try:
             ac = inp.airplane(spec, physics)
         except ParameterError as exc:
-            if variant is None or "variants" not in exc.valid:
+            if variant is None or "variants" not in exc.valid:      # (the loader's words for a variant)
                 raise
-            raise ParameterError("variant", variant, "-", exc.valid.replace("variants", "one of"), exc.why) from None
+            raise ParameterError("variant", variant, "-", exc.valid.replace("one of its variants:", "one of"), exc.why) from None
         temp = inp.si("brake_temp_c", brake_temp_c)
         inp.check_brakes_on_temp(ac, temp)
         how = inp.choice("cooling", cooling, ("constant", "correlation"))

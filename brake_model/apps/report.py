@@ -49,12 +49,40 @@ def describe(df: pd.DataFrame) -> pd.DataFrame:
     """Count, mean, min and max of every numeric column, with its unit (a table of text only gets
     its non-empty counts)."""
     num = df.select_dtypes("number")
-    if num.shape[1] == 0:
-        d = pd.DataFrame({"count": df.notna().sum()}, index=df.columns)
-    else:
-        d = num.describe().T[["count", "mean", "min", "max"]]
+    d = num.describe().T[["count", "mean", "min", "max"]] if num.shape[1] else pd.DataFrame(columns=["count"])
+    text = [c for c in df.columns if c not in num.columns]
+    if text:        # the text and switch columns too: how many values, and which (a sweep's status, braking)
+        words = pd.DataFrame({"count": [int(df[c].notna().sum()) for c in text],
+                              "values": [_values(df[c]) for c in text]}, index=text)
+        d = pd.concat([d, words]) if len(d) else words
     d.insert(0, "unit", [unit_of(str(c)) for c in d.index])
     return d
+
+
+def _values(col: pd.Series) -> str:
+    """A text column's values with their counts, the five commonest."""
+    counts = col.astype(str).value_counts()
+    shown = ", ".join(f"{v} ({n})" for v, n in counts.head(5).items())
+    return shown + (f", ... ({len(counts)} values)" if len(counts) > 5 else "")
+
+
+def provenance(path: Path) -> str:
+    """What made a results file, from its own metadata (a parquet file's ``brake_model.*`` schema
+    metadata, a sweep's ``_sweep.json``): aircraft, physics set, model, version; "" when it says nothing."""
+    import json
+    meta: dict[str, Any] = {}
+    try:
+        if path.is_dir() and (path / "_sweep.json").is_file():
+            meta = json.loads((path / "_sweep.json").read_text())
+        elif path.suffix.lower() == ".parquet":
+            import pyarrow.parquet as pq
+            raw = pq.read_schema(path).metadata or {}
+            meta = {k.decode()[len("brake_model."):]: v.decode() for k, v in raw.items()
+                    if k.decode().startswith("brake_model.") and k.decode() != "brake_model.units"}
+    except (OSError, ValueError):
+        return ""
+    keys = ("aircraft", "physics", "model", "brake_model_version")
+    return ", ".join(f"{k} {meta[k]}" for k in keys if meta.get(k))
 
 
 def _file_safe(name: str) -> str:
@@ -268,9 +296,10 @@ def write_report(results: Path, out: Path) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     stem = _file_safe(results.stem)
     desc = describe(df).reset_index().rename(columns={"index": "column"})
-    md = [f"# Report of `{results.name}`\n", f"{len(df)} rows, {len(df.columns)} columns.\n",
-          "## Columns\n", _md_table(desc), ""]
-    page: dict[str, Any] = {"name": results.name, "n_rows": len(df), "n_columns": len(df.columns),
+    made = provenance(results)
+    md = [f"# Report of `{results.name}`\n", f"{len(df)} rows, {len(df.columns)} columns."
+          + (f" Made by {made}." if made else "") + "\n", "## Columns\n", _md_table(desc), ""]
+    page: dict[str, Any] = {"name": results.name, "n_rows": len(df), "n_columns": len(df.columns), "made": made,
                             "columns": table(desc), "by": None, "passed": None, "pictures": []}
     cat = [c for c in df.columns if df[c].dtype == object and 1 < df[c].nunique() <= 30]
     if "time_s" not in df.columns and cat:

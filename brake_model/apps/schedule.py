@@ -184,7 +184,8 @@ def adjusted_energy(ac: AircraftParameters, g: ScheduleGrid, ref: dict, run: Run
         rows[event_name(rev, braking)] = _fit(base[ok], ev[ok], cols)
         fitted = np.array([np.nan if f is None else f for f in _fit(base[ok], ev[ok], base[ok])])
         scatter[event_name(rev, braking)] = float(np.nanmax(np.abs(fitted - ev[ok])))
-    return {"reference": [float(c) for c in cols], "rows": rows, "fit_max_deviation_mftlb": scatter,
+    # the columns in their own unit, rounded as the cooling energies are (50, not 49.99999999999999)
+    return {"reference": [round(float(c), 9) for c in cols], "rows": rows, "fit_max_deviation_mftlb": scatter,
             "fit_stop_count": count, "landings": landing_speeds_text(ac, g)}
 
 
@@ -403,7 +404,7 @@ def _stop_tables(ac: AircraftParameters, g: ScheduleGrid, run: Runner, adjusted:
     """The tables made of stops: the reference energy, the wind rule, the adjusted energy."""
     ref = reference_energy(ac, g, run)
     adj = adjusted_energy(ac, g, ref, run) if adjusted else {
-        "reference": [e / MFTLB for e in g.reference_energy], "rows": {}, "fit_max_deviation_mftlb": {},
+        "reference": [round(e / MFTLB, 9) for e in g.reference_energy], "rows": {}, "fit_max_deviation_mftlb": {},
         "fit_stop_count": {}, "landings": None}
     return ref, wind_rule(ac, g, run), adj
 
@@ -442,7 +443,16 @@ def build_schedule(ac: AircraftParameters, model: str = "point-mass", grid: Sche
             "criterion": "cooling time: " + crit[2],
             "energy_basis": "certification: the most loaded brake's tire-force work (14 CFR 25.735(f)); the cooling and "
                             f"the zones convert to its heat with the reference stops' median heat share, {share:.3f}",
-            "energy_unit": "million ft-lb per brake"}
+            "energy_unit": "million ft-lb per brake", "conditions": conditions(g)}
+
+
+def conditions(g: ScheduleGrid) -> dict[str, Any]:
+    """The conditions the schedule's minutes and zones are made for (the grid's, in their units):
+    the ground soak's still air, the gear-down air, the soak's length, the hottest day of the
+    caution zone, the grid's own description."""
+    return {"ground_cooling": f"still air at {g.ground_oat - ZERO_C:g} C, sea level",
+            "gear_down_cooling": f"{g.gear_down_cas / KT:g} KIAS at {g.gear_down_pressure_altitude / FT:,.0f} ft",
+            "soak_time_min": g.soak_time / 60.0, "hottest_day_c": g.worst_oat - ZERO_C, "grid": g.description}
 
 
 def finite(x: Any) -> bool:

@@ -110,6 +110,8 @@ def _html(s: dict[str, Any], tables: dict[str, Any], title: str) -> str:
     z, r = s["caution_zone_mftlb"], s["reference_energy"]
     tables = {**tables, "reference_energy": _qrh_layout(tables["reference_energy"])}
     return render("cooling_schedule.html.j2", title=title, model=s["model"], physics=s.get("physics", ""),
+                  version=s.get("brake_model_version", ""), assumed=s.get("assumed_parameters") or [],
+                  calibrated=s.get("calibrated_parameters") or [], conditions=s.get("conditions"),
                   criterion=s["criterion"], no_special_procedure_max_mftlb=_f(s["no_special_procedure_max_mftlb"]),
                   caution_from=_f(z[0]), caution_to=_f(z[1]), fuse_plug_melt_from_mftlb=_f(s["fuse_plug_melt_from_mftlb"]),
                   wind_rule=r["wind_rule"]["text"], taxi_per_mile=r["taxi_mftlb_per_mile"], taxi_profile=r["taxi_profile"],

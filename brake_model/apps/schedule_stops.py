@@ -25,9 +25,10 @@ def runner(model: str) -> Runner:
 
 def worst_brake(run: Runner, ac: AircraftParameters, x: Landing) -> tuple[float, float]:
     """The most loaded brake's energy (the certification basis) and the heat its stack took [J]
-    in the stop ``x``; NaN, NaN where the airplane would fly at that speed and weight (JSBSim
-    cannot hold it on its gear: a light airplane at the table's fastest speeds, which no takeoff
-    reaches on the ground)."""
+    in the stop ``x``; NaN, NaN where the airplane would fly at that speed and weight (either
+    model's LiftOffError: JSBSim cannot hold it on its gear, and the point-mass model's lift with
+    the spoilers stowed carries its weight; a light airplane at the table's fastest speeds, which
+    no takeoff reaches on the ground)."""
     try:
         s = run(ac, x)
     except LiftOffError:

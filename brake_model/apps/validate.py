@@ -10,7 +10,7 @@ the summary) and ``notes(df, ctx)`` (markdown for the report). Printed paper val
 ``validation/data/paper_values.csv`` and tolerances with their rationale in
 ``validation/tolerances.py``.
 
-Output: one PNG per figure, ``summary.csv`` (item, reference_value, model_value, unit, rel_error,
+Output: one PNG per figure, ``summary.csv`` (figure: the script, item, reference_value, model_value, unit, rel_error,
 tolerance, criterion, passed, basis, known_deviation, note), ``report.md`` and ``report.html``
 (figures embedded). Exit status 0 when every row passes or is a known deviation (a row that fails its
 criterion for the reason it states), 1 otherwise.
@@ -190,7 +190,7 @@ def run_validation(out: Path, quick: bool = False, aircraft: str = "B737-400", p
     if bar is not None:
         bar.close()
     summary = pd.DataFrame(rows, columns=["figure", *SUMMARY_COLUMNS])
-    summary[SUMMARY_COLUMNS].to_csv(out / "summary.csv", index=False)
+    summary[["figure", *SUMMARY_COLUMNS]].to_csv(out / "summary.csv", index=False)     # (the script names the airplane)
     elapsed = time.perf_counter() - t0
     _write_reports(out, ctx, summary, sections, elapsed)
     return summary, out

@@ -12,7 +12,7 @@ from typing import Any, Callable
 
 from brake_model import api
 from brake_model.cli import rows as R
-from brake_model.cli.output import distinct_files, emit, out_dir, out_file
+from brake_model.cli.output import basis_line, distinct_files, emit, out_dir, out_file
 
 #: the flags that name files (their API keywords are switches)
 _FILE_FLAGS = ("history", "soak_history", "plot")
@@ -146,6 +146,7 @@ def cmd_cooling_schedule(args: argparse.Namespace) -> None:
     print(f"  no special procedure up to {s['no_special_procedure_max_mftlb']:.1f}; caution (fuse plugs may melt) "
           f"{_f(z[0])} to {_f(z[1])}; fuse-plug melt zone from {_f(s['fuse_plug_melt_from_mftlb'])}")
     print(f"  {s['criterion']}")
+    print(basis_line(s))
     for p in paths:
         print(f"  wrote {p}")
 
@@ -172,7 +173,7 @@ def cmd_sweep(args: argparse.Namespace) -> None:
     r = api.sweep(config, out=out, workers=args.workers, scheduler=args.scheduler, limit=args.limit,
                   retry_failed=args.retry_failed, max_cases=args.max_cases,
                   allow_many_workers=args.allow_many_workers, dashboard=args.dashboard,
-                  progress=sys.stderr.isatty() and not args.json, repair=args.repair, tls_ca_file=args.tls_ca_file,
+                  progress=sys.stderr.isatty() and not args.json and not args.no_progress, repair=args.repair, tls_ca_file=args.tls_ca_file,
                   tls_cert=args.tls_cert, tls_key=args.tls_key)
     emit(r.summary, R.SWEEP, args.json, r.title)
 

@@ -63,11 +63,24 @@ def emit(summary: dict[str, Any], rows: Sequence[Row], as_json: bool, title: str
     vw = max(len(v) for v in vals)
     for (_, label, unit, _f), v in zip(rows, vals):
         print(f"  {label:<{lw}}  {v:>{vw}}  {unit}")
+    if summary.get("assumed_parameters"):
+        print(basis_line(summary))
     unused = summary.get("unused_parameters")
     if unused:
         sections = sorted({f.split(".")[0] for f in unused})
         print(f"  ({len(unused)} fields of the parameter file are not used by this computation, in "
               f"{', '.join(sections)}; --json lists them)")
+
+
+def basis_line(summary: dict[str, Any]) -> str:
+    """What a result rests on, in one line: the values it read that its parameter file marks
+    assumed, and those calibrated on published data (``--json``: assumed_parameters,
+    calibrated_parameters)."""
+    assumed, calibrated = summary.get("assumed_parameters") or [], summary.get("calibrated_parameters") or []
+    if not assumed:
+        return f"  (it rests on no value its parameter file marks assumed; {len(calibrated)} calibrated)"
+    return (f"  (it rests on {len(assumed)} values its parameter file marks assumed, not published, and "
+            f"{len(calibrated)} calibrated; --json lists them; brake-model validate compares with published data)")
 
 
 # ----------------------------------------------------------------------------- files out

@@ -230,7 +230,8 @@ def _cooling_schedule(sub: Any) -> None:
                  cmd.cmd_cooling_schedule)
     c.choice("model", ("point-mass", "jsbsim"), "the stops through the point-mass model (minutes), or through "
              "JSBSim full dynamics (about five times longer)")
-    c.p.add_argument("--out", default=None, help="output folder for the CSV, PNG and HTML files (replaced); "
+    c.p.add_argument("--out", default=None, help="output folder of the CSV, PNG, HTML and JSON files (each file "
+                     "replaced, the rest of the folder kept); "
                      "default out/cooling-schedule/ID")
     c.p.add_argument("--workers", type=int, default=c.defaults["workers"],
                      help="local worker processes (Dask) for the stops; default 1, in this process: a schedule's "
@@ -264,6 +265,7 @@ def _sweep(sub: Any) -> None:
     p.add_argument("--dashboard", nargs="?", const=":8787", default=None, metavar="ADDR",
                    help="serve Dask's dashboard of the local cluster at ADDR (a port alone, or :8787 when given "
                    "alone, on 127.0.0.1 only); default none")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar (there is none off a terminal)")
     p.add_argument("--repair", action="store_true", help="set aside the parts of the dataset that cannot be read "
                    "(their cases run again) and write a damaged _sweep.json anew")
     for flag, what in (("--tls-ca-file", "the certificate authority (PEM) that signed the cluster's certificates"),
@@ -276,6 +278,10 @@ def _tools(sub: Any) -> None:
     va = _Command(sub, "validate", "reproduce the paper's figures and Table 3 and the published operational data; "
                   "write a report", None, cmd.cmd_validate, aircraft=None).p
     va.set_defaults(aircraft="B737-400")
+    for action in va._actions:      # the paper's rows run on the paper's airplane: not any parameter set
+        if "--aircraft" in action.option_strings:
+            action.help = ("the airplane of the paper's rows: a parameter set with an as-computed variant (the "
+                           "paper's printed values); default B737-400, the only shipped one")
     va.add_argument("--out", default=None, help="output folder (its report files are replaced); default "
                     "out/validation, out/validation-quick with --quick, and the scripts' names appended with --only")
     va.add_argument("--quick", action="store_true",

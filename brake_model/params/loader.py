@@ -413,7 +413,8 @@ def _with_variant(raw: dict[str, Any], path: Path, variant: str) -> dict[str, An
         raise DataFileError(f"{path}: variant must be tables [variant.NAME]")
     if variant not in variants:
         raise ParameterError("aircraft", f"{raw['id']}:{variant}", "-",
-                             "variants " + (", ".join(sorted(variants)) or "(none)"))
+                             (f"one of its variants: {', '.join(sorted(variants))}" if variants else
+                              "its ID alone (it has no variants)"))
     over = dict(variants[variant])
     for key in ("description", "source"):
         if not isinstance(over.pop(key, None), str):

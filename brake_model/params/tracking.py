@@ -77,6 +77,18 @@ class track_use:
         self.loaded = list(_LOADED)
         return False
 
+    def marked(self, word: str) -> list[str]:
+        """The fields the computation read whose source (the file's [sources]) begins with ``word``:
+        "assumed" (no published value) or "calibrated" (fitted to one dataset)."""
+        reads = _READS if _READS is not None else self.reads
+        out: list[str] = []
+        for ac in (_LOADED if _READS is not None else self.loaded):
+            for section, key, attr in ac.given_fields():
+                name = f"{section}.{key}"
+                if (section, attr) in reads and name not in out and _source(ac, section, key).startswith(word):
+                    out.append(name)
+        return out
+
     def unused(self) -> list[str]:
         reads = _READS if _READS is not None else self.reads
         out: list[str] = []
@@ -85,6 +97,12 @@ class track_use:
                 if (section, attr) not in reads and f"{section}.{key}" not in out:
                     out.append(f"{section}.{key}")
         return out
+
+
+def _source(ac: Any, section: str, key: str) -> str:
+    """The file's [sources] entry of a field: its physics set's own where that set gives the field."""
+    src = ac.sources
+    return src.get(f"physics.{ac.physics.name}.{section}.{key}") or src.get(f"{section}.{key}", "")
 
 
 class reads_of:
