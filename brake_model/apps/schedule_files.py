@@ -3,6 +3,7 @@ page with all of it, and its JSON (:func:`write_schedule`)."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
@@ -70,13 +71,18 @@ def schedule_figure(s: dict[str, Any], title: str) -> Any:
             if pts:
                 ax[k].plot(*zip(*pts), marker=".", color=f"C{q}", label=name)
         ax[k].set(xlabel="reference energy [million ft-lb per brake]", ylabel="event energy [million ft-lb per brake]",
-                  title="adjusted energy, " + ("two-engine detent reverse" if reverse else "no reverse thrust"))
+                  title="adjusted energy, " + ("reverse thrust at the detent" if reverse else "no reverse thrust"))
         if rows:
             ax[k].legend(fontsize=7, title="braking", title_fontsize=7)
         else:
             ax[k].text(0.5, 0.5, "not computed in this run", ha="center", transform=ax[k].transAxes)
+    nsp = s["no_special_procedure_max_mftlb"]
     for key in (k for k in c if k.endswith("_min")):
         pts = [(x, y) for x, y in zip(c["energy"], c[key]) if y is not None]
+        # no line across the no-special-procedure limit: below it no wait, above it the minutes
+        cut = [i for i in range(1, len(pts)) if nsp is not None and pts[i - 1][0] <= nsp < pts[i][0]]
+        for i in reversed(cut):
+            pts.insert(i, (math.nan, math.nan))
         if pts:
             ax[3].plot(*zip(*pts), marker=".", label=key[:-4].replace("_", " "))
     lo, hi = s["caution_zone_mftlb"]
