@@ -36,7 +36,7 @@ def main(path: str) -> None:
           "| indicated peak [C] |" + (" BTMS peak |" if btms else ""))
     print("|---" * (len(keys) + 3 + btms) + "|")
     for n, e in enumerate(c["energy"]):
-        print(f"| {e:g} | " + " | ".join(_f(c[k][n]) for k in keys) + f" | {_f(c['indicated_temp_c'][n], '.0f')} "
+        print(f"| {e:g} | " + " | ".join(_f(c[k][n]) for k in keys) + f" | {_f(c['indicated_temp_when_cooled_c'][n], '.0f')} "
               f"| {_f(c['indicated_peak_c'][n], '.0f')} |" + (f" {_f(c['btms_peak'][n])} |" if btms else ""))
     z = s["caution_zone_mftlb"]
     print(f"\nNo special procedure up to {s['no_special_procedure_max_mftlb']:.1f}; caution {_f(z[0])} to {_f(z[1])}; "

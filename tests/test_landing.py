@@ -137,7 +137,7 @@ def test_schedule_json_contract(schedule, tmp_path):
     assert len(s["adjusted_energy"]["rows"]) == 12                  # the six rows, with and without reverse
     assert s["adjusted_energy"]["reference"] == pytest.approx([10, 20, 30, 40, 50, 60, 70, 80, 90])
     c = s["cooling"]
-    assert {"energy", "ground_min", "inflight_gear_down_min", "indicated_temp_c"} <= set(c)
+    assert {"energy", "ground_min", "inflight_gear_down_min", "indicated_temp_when_cooled_c"} <= set(c)
     lo, hi = s["caution_zone_mftlb"]
     assert s["no_special_procedure_max_mftlb"] < lo < hi == s["fuse_plug_melt_from_mftlb"]
     ground = [t for t in c["ground_min"] if t is not None]

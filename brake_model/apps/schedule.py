@@ -274,7 +274,7 @@ def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_from_j: float | 
     node, target, _ = crit or criterion(ac, g)
     start = g.ground_oat
     phases = _phases(net, g)
-    out: dict[str, list] = {"energy": [round(e / MFTLB, 9) for e in g.cooling_energy], "indicated_temp_c": [],
+    out: dict[str, list] = {"energy": [round(e / MFTLB, 9) for e in g.cooling_energy], "indicated_temp_when_cooled_c": [],
                             "indicated_peak_c": [], "btms_peak": []}
     for key in phases:
         out[f"{key}_min"] = []
@@ -292,12 +292,12 @@ def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_from_j: float | 
                 t = 0.0 if float(s.temps[node].max()) <= target else s.time_to(node, target)
             out[f"{key}_min"].append(None if t is None else t / 60.0)
             if key == "ground":
-                out["indicated_temp_c"].append(None if t is None else s.at(hs.I, t) - ZERO_C)
+                out["indicated_temp_when_cooled_c"].append(None if t is None else s.at(hs.I, t) - ZERO_C)
                 peak = float(s.temps[hs.I].max())
                 out["indicated_peak_c"].append(peak - ZERO_C)
                 out["btms_peak"].append(ac.wheel_thermal.btms(peak))  # type: ignore[union-attr]
         if melts:
-            out["indicated_temp_c"].append(None)
+            out["indicated_temp_when_cooled_c"].append(None)
             out["indicated_peak_c"].append(None)
             out["btms_peak"].append(None)
     return out

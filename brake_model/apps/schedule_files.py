@@ -26,7 +26,7 @@ def schedule_tables(s: dict[str, Any]) -> dict[str, Any]:
                         **{f"{k}_mftlb": v for k, v in s["adjusted_energy"]["rows"].items()}})
     c = s["cooling"]
     cool = pd.DataFrame({"energy_mftlb": c["energy"], **{k: v for k, v in c.items() if k.endswith("_min")},
-                         **{k: c[k] for k in ("indicated_temp_c", "indicated_peak_c", "btms_peak")}})
+                         **{k: c[k] for k in ("indicated_temp_when_cooled_c", "indicated_peak_c", "btms_peak")}})
     out = {"reference_energy": pd.DataFrame(rows), "adjusted_energy": adj, "cooling": cool}
     for df in out.values():
         df.attrs.update(aircraft=s["aircraft"], physics=s.get("physics", ""), model=s["model"],
