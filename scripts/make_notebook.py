@@ -9,35 +9,33 @@ from pathlib import Path
 
 CELLS = [
     ("md", "# brake-model: a validation walk-through\n\nThe V_MBE chart (Eq 18), the Table 3 stop with the "
-           "analytic and the dynamic models, and a JSBSim rejected takeoff, through the public Python API. "
+           "analytic and the dynamic models, and a JSBSim rejected takeoff, through the public Python API "
+           "(`import brake_model as bm`: the command line's names, units in every keyword and column). "
            "Paper: Daidzic (2017), JATE 6(2) 2-25."),
-    ("code", "%matplotlib inline\nimport numpy as np\nimport pandas as pd\n"
-             "\nfrom brake_model import load_aircraft\n"
-             "from brake_model.paper.analytic import vmbe_for, stop_for\nfrom brake_model.solvers.stop import DynamicConfig, run_stop\n"
-             "from brake_model.scenarios import thermal_conditions\n"
-             "from brake_model.units import KT, FT, ZERO_C\n\nac = load_aircraft('B737-400')\n"
-             "paper = load_aircraft('B737-400:as-computed')\n"
-             "fig7 = thermal_conditions('figure7')   # the paper's Figure 7 conditions: 400 K, 350 K, 100 W/m^2K, 5.6 m/s^2"),
+    ("code", "%matplotlib inline\nimport numpy as np\nimport pandas as pd\n\nimport brake_model as bm\n\n"
+             "# the paper's B737-400; 'B737-400:as-computed' is the set as the paper computed Table 3\n"
+             "bm.aircraft_list()[0]['id'], bm.__version__"),
     ("md", "## V_MBE against takeoff mass (Figure 4)"),
-    ("code", "rows = [dict(pa_ft=a, mass_t=m / 1000, vmbe_keas=vmbe_for(ac, m, pressure_altitude=a * FT).result.eas / KT)\n"
+    ("code", "rows = [dict(pressure_altitude_ft=a, mass_t=m / 1000,\n"
+             "            vmbe_keas=bm.vmbe('B737-400', mass_kg=m, pressure_altitude_ft=a).summary['vmbe_keas'])\n"
              "        for a in (0, 3600, 7500) for m in np.arange(40e3, 68.1e3, 2e3)]\nchart = pd.DataFrame(rows)\n"
-             "ax = chart.pivot(index='mass_t', columns='pa_ft', values='vmbe_keas').plot(ylabel='V_MBE [KEAS]')\n"
-             "assert abs(chart.query('pa_ft == 0 and mass_t == 68').vmbe_keas.item() - 171.9) < 0.05\nchart.head()"),
-    ("md", "## The Table 3 stop: analytic (C11) and dynamic model"),
-    ("code", "ana = stop_for(paper, 68_000, 87.51, fig7.decel, 0.0, fig7.brake_temp, fig7.enclosure_temp, fig7.alpha).stop\n"
-             "cfg = DynamicConfig(braking='autobrake', decel=fig7.decel, initial_temp=fig7.brake_temp,\n"
-             "                    ambient=fig7.enclosure_temp, alpha=fig7.alpha)\n"
-             "dyn = run_stop(paper, 68_000, 87.51, cfg)\n"
-             "pd.DataFrame({'analytic': [ana.stop_time, ana.stop_distance / FT, ana.peak_temperature - ZERO_C],\n"
-             "              'dynamic': [dyn.summary['stop_time_s'], dyn.summary['braking_distance_ft'], dyn.summary['peak_brake_temp_c']]},\n"
-             "             index=['time [s]', 'distance [ft]', 'peak [C]'])"),
-    ("code", "h = dyn.history\nax = h.plot(x='time_s', y=['brake_temp_0_c'], ylabel='C')\n"
+             "ax = chart.pivot(index='mass_t', columns='pressure_altitude_ft', values='vmbe_keas').plot(ylabel='V_MBE [KEAS]')\n"
+             "# the paper's 171.9 KEAS at 68 t, sea level\n"
+             "assert abs(chart.query('pressure_altitude_ft == 0 and mass_t == 68').vmbe_keas.item() - 171.9) < 0.05\n"
+             "chart.head()"),
+    ("md", "## The Table 3 stop: analytic (C11) and dynamic model\n\nThe paper's Figure 7 conditions are "
+           "`stop`'s defaults: brakes on at 400 K, the brake's air at 350 K, 100 W/(m^2 K), 5.6 m/s^2."),
+    ("code", "case = dict(mass_kg=68_000, brakes_on_gs_mps=87.51)\n"
+             "ana = bm.stop('B737-400:as-computed', **case).summary\n"
+             "dyn = bm.stop('B737-400:as-computed', **case, model='dynamic', braking='autobrake', history=True)\n"
+             "keys = ['stop_time_s', 'braking_distance_ft', 'peak_brake_temp_c']\n"
+             "pd.DataFrame({'analytic': [ana[k] for k in keys], 'dynamic': [dyn.summary[k] for k in keys]}, index=keys)"),
+    ("code", "ax = dyn.history.plot(x='time_s', y=['brake_temp_0_c'], ylabel='C')\n"
              "assert dyn.summary['energy_balance_rel_error'] < 1e-3"),
     ("md", "## A JSBSim rejected takeoff"),
-    ("code", "from brake_model.hosts.jsbsim import RtoConditions, run_rto\n"
-             "rto = run_rto(ac, RtoConditions(mass=60_000, v1=130 * KT, vef=126 * KT, brake_temp=100 + ZERO_C,\n"
-             "                                alpha=fig7.alpha))\n"
-             "pd.Series({k: v for k, v in rto.summary.items() if not isinstance(v, list)})"),
+    ("code", "rto = bm.rto('B737-400', mass_kg=60_000, v1_kcas=130, vef_kcas=126, brake_temp_c=100, physics='paper',\n"
+             "             history=True)\n"
+             "pd.Series({k: v for k, v in rto.summary.items() if not isinstance(v, (list, dict))})"),
     ("code", "ax = rto.history.plot(x='time_s', y=['ground_speed_mps', 'brake_temp_left0_c'], secondary_y='brake_temp_left0_c')\n"
              "assert rto.summary['energy_balance_rel_error'] < 0.01"),
 ]
