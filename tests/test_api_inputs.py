@@ -57,8 +57,12 @@ def test_a_changed_set_runs_in_its_own_physics_set():
 
 
 def test_the_fmu_refuses_a_stack_beyond_its_limit_and_a_coefficient_its_correlation_ignores(tmp_path):
-    with pytest.raises(ParameterError, match="brake_temp_c = 950 C is not < 885.7 C"):
-        bm.fmu("B737-400", out=tmp_path / "g.fmu", brake_temp_c=950.0)
+    from brake_model.apps.flags import brakes_on_temp_limit
+    from brake_model.units import ZERO_C
+    limit_c = brakes_on_temp_limit(bm.load_aircraft("B737-400")) - ZERO_C       # the stack's, as V_MBE's
+    hot = float(round(limit_c) + 50)
+    with pytest.raises(ParameterError, match=f"brake_temp_c = {hot:g} C is not < {limit_c:.1f} C"):
+        bm.fmu("B737-400", out=tmp_path / "g.fmu", brake_temp_c=hot)
     with pytest.raises(ParameterError, match="h_w_m2k .* only with cooling='constant'"):
         bm.fmu("B737-400", out=tmp_path / "g.fmu", cooling="correlation", h_w_m2k=100.0)
 

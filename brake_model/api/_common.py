@@ -35,11 +35,9 @@ def soak_after(ac: Any, summary: dict[str, Any], start_temp: float, oat: float |
     its hottest brake by the summary's per-brake heat and brake energy), the stacks at ``start_temp``
     [K] at the stop's start (an RTO's brake release, the stacks cooling on the roll; a stop's brakes
     on), at the OAT [K] (None: ISA); with ``history`` its "soak_history" DataFrame."""
-    from brake_model.laws import atmosphere
     from brake_model.solvers.heat_soak import after_hottest_brake, brakes_on_temp
-    oat_k = float(atmosphere.isa_temperature(pressure_altitude)) if oat is None else oat
     return {"brake_temp_at_brakes_on_c": brakes_on_temp(summary, start_temp) - ZERO_C,
-            **after_hottest_brake(ac, summary, start_temp, oat_k, pressure_altitude, wear, history=history)}
+            **after_hottest_brake(ac, summary, start_temp, oat, pressure_altitude, wear, history=history)}
 
 
 def _plain(value: Any) -> Any:

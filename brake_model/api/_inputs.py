@@ -24,7 +24,7 @@ def si(name: str, value: float | None) -> Any:
         return None
     q = flags.QUANTITIES[name]
     # any real number (numpy's and pandas' integers and floats too), not a switch
-    if isinstance(value, bool) or _numpy_bool(value) or not isinstance(value, numbers.Real):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):      # (numpy's booleans are not Real)
         raise ParameterError(name, value if isinstance(value, str) else Shown(value), "-",
                              f"a number in {q.range_text()}, not {type(value).__name__}")
     v = float(value)
@@ -44,6 +44,15 @@ def choice(name: str, value: Any, choices: tuple[str, ...]) -> str:
 def _numpy_bool(value: Any) -> bool:
     """numpy's boolean (told by its type, without importing numpy: ``--help`` runs without it)."""
     return type(value).__module__ == "numpy" and type(value).__name__ in ("bool_", "bool")
+
+
+def cooling_coefficient(cooling: str, h_w_m2k: float | None) -> float:
+    """The constant cooling's combined coefficient in SI (None: the paper's Figure 7, 100
+    W/(m^2 K)); refused when given with the correlation (C7), which makes its own."""
+    if cooling == "correlation" and h_w_m2k is not None:
+        raise ParameterError("h_w_m2k", Shown(h_w_m2k), "-", "only with cooling='constant'",
+                             "the correlation (C7) makes its own coefficient")
+    return si("h_w_m2k", 100.0 if h_w_m2k is None else h_w_m2k)
 
 
 def refuse_none(name: str) -> None:

@@ -68,9 +68,7 @@ class ScheduleResult(Result):
         its columns' units, the schedule's aircraft, physics and model and the version in ``attrs``."""
         from brake_model.api.results import with_units
         from brake_model.apps.schedule_files import schedule_tables
-        s = self.summary
-        return {name: with_units(df, **{k: df.attrs.get(k, s.get(k)) for k in ("aircraft", "physics", "model")})
-                for name, df in schedule_tables(s).items()}
+        return {name: with_units(df) for name, df in schedule_tables(self.summary).items()}   # (their attrs kept)
 
     def write(self, out: str | Path) -> list[Path]:
         """Write the schedule's files into the folder ``out`` (created); returns their paths."""

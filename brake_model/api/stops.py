@@ -163,11 +163,8 @@ def stop(aircraft: str | AircraftParameters, *, mass_kg: float, brakes_on_gs_kt:
         inp.check_brakes_on_temp(ac, temp)
         common = dict(mass=mass, v0=v0, decel=inp.si("decel_mps2", decel_mps2), wear=inp.si("wear", wear),
                       brake_temp=temp, oat=inp.si("oat_c", oat_c), ambient=inp.si("brake_ambient_c", brake_ambient_c),
-                      alpha=inp.si("h_w_m2k", 100.0 if h_w_m2k is None else h_w_m2k),
+                      alpha=inp.cooling_coefficient(dynamic.get("cooling", "constant"), h_w_m2k),
                       slope=inp.si("slope_pct", slope_pct))
-        if dynamic.get("cooling") == "correlation" and h_w_m2k is not None:
-            raise ParameterError("h_w_m2k", Shown(h_w_m2k), "-", "only with cooling='constant'",
-                                 "the correlation (C7) makes its own coefficient")
         keep = (inp.switch("history", history), inp.switch("soak_history", soak_history))
         if inp.choice("model", model, ("analytic", "dynamic")) == "analytic":
             if dynamic:

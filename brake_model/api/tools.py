@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 from brake_model.api import _inputs as inp
 from brake_model.api._common import recorded, tracked
 from brake_model.api.results import Result
-from brake_model.errors import DataFileError, ParameterError, Shown
+from brake_model.errors import DataFileError, ParameterError
 from brake_model.units import ZERO_C
 
 if TYPE_CHECKING:
@@ -49,11 +49,8 @@ def fmu(aircraft: str | AircraftParameters, *, out: str | Path, variant: str | N
         temp = inp.si("brake_temp_c", brake_temp_c)
         inp.check_brakes_on_temp(ac, temp)
         how = inp.choice("cooling", cooling, ("constant", "correlation"))
-        if how == "correlation" and h_w_m2k is not None:
-            raise ParameterError("h_w_m2k", Shown(h_w_m2k), "-", "only with cooling='constant'",
-                                 "the correlation (C7) makes its own coefficient")
         path, seconds = build_fmu(ac, Path(out), surface=inp.check_surface(ac, surface), wear=inp.si("wear", wear),
-                                  cooling=how, alpha=inp.si("h_w_m2k", 100.0 if h_w_m2k is None else h_w_m2k),
+                                  cooling=how, alpha=inp.cooling_coefficient(how, h_w_m2k),
                                   initial_temp=temp)
         summary = {"aircraft": ac.label, "physics": ac.physics.name, "fmu": str(path), "build_time_s": seconds,
                    "size_bytes": path.stat().st_size, "brake_temp_c": temp - ZERO_C}

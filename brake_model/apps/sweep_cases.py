@@ -72,11 +72,11 @@ def run_shared_jsbsim(aircraft: str, batch: list[tuple[int, dict[str, Any]]],
         results = run_rtos(_aircraft(aircraft), [c for _, _, c in conds]) if conds else []
     except Exception as exc:  # noqa: BLE001 - the airplane itself is refused: every case says so
         results = [exc] * len(conds)
-    for (i, x, _), res in zip(conds, results):
+    for (i, x, cond), res in zip(conds, results):
         try:
             if isinstance(res, BaseException):
                 raise res
-            s = _jsbsim_outputs(aircraft, x, res.summary, outputs)
+            s = _jsbsim_outputs(aircraft, cond, res.summary, outputs)
             row = {k: s.get(k) for k in outputs}
             row.update(status="ok", error="")
         except Exception as exc:  # noqa: BLE001
@@ -158,33 +158,22 @@ def _jsbsim_conditions(x: dict[str, Any], outputs: tuple[str, ...]) -> Any:
 
 def _run_jsbsim(aircraft: str, x: dict[str, Any], outputs: tuple[str, ...] = ()) -> dict[str, Any]:
     from brake_model.hosts.jsbsim import run_rto
-    s = run_rto(_aircraft(aircraft), _jsbsim_conditions(x, outputs)).summary
-    return _jsbsim_outputs(aircraft, x, s, outputs)
+    cond = _jsbsim_conditions(x, outputs)
+    return _jsbsim_outputs(aircraft, cond, run_rto(_aircraft(aircraft), cond).summary, outputs)
 
 
-def _jsbsim_outputs(aircraft: str, x: dict[str, Any], s: dict[str, Any], outputs: tuple[str, ...]) -> dict[str, Any]:
-    """A JSBSim case's outputs from its run's summary: the worst brake, the heat soak if asked."""
+def _jsbsim_outputs(aircraft: str, cond: Any, s: dict[str, Any], outputs: tuple[str, ...]) -> dict[str, Any]:
+    """A JSBSim case's outputs from its run's summary: the worst brake, the heat soak if asked
+    (its history only when a field of it is asked for), from the case's conditions ``cond``."""
     s["brake_energy_worst_brake_j"] = max(s["brake_energy_per_brake_j"])
-    from brake_model.solvers.heat_soak import SOAK_FIELDS
-    if any(k in outputs for k in SOAK_FIELDS):      # the heat soak costs more than the RTO: on request
-        s.update(_soak(aircraft, x, s, outputs))
-    return s
-
-
-def _soak(aircraft: str, x: dict[str, Any], s: dict[str, Any], outputs: tuple[str, ...]) -> dict[str, Any]:
-    """The fuse-plug margin of an RTO case (the soak's history only when a field of it is asked for)."""
-    from brake_model.laws import atmosphere
     from brake_model.solvers.heat_soak import SOAK_FIELDS, after_hottest_brake
-    from brake_model.units import FT, ZERO_C
-    ac = _aircraft(aircraft)
-    alt = x["pressure_altitude_ft"] * FT
-    oat = _nan_to_none(x["oat_c"])
-    oat_k = float(atmosphere.isa_temperature(alt)) if oat is None else oat + ZERO_C
-    bt = _nan_to_none(x.get("brake_temp_c", float("nan")))
-    follow = any(k in outputs for k in SOAK_FIELDS if k not in ("fuse_plug_margin_j",
-                                                                 "fuse_plug_lowest_melting_energy_j"))
-    # the hottest brake on its own share of heat, from the stacks at brakes on: as `brake-model rto`
-    return after_hottest_brake(ac, s, (100.0 if bt is None else bt) + ZERO_C, oat_k, alt, x["wear"], follow=follow)
+    if any(k in outputs for k in SOAK_FIELDS):      # the heat soak costs more than the RTO: on request
+        follow = any(k in outputs for k in SOAK_FIELDS if k not in ("fuse_plug_margin_j",
+                                                                     "fuse_plug_lowest_melting_energy_j"))
+        # the hottest brake on its own share of heat, from the stacks at brakes on: as `brake-model rto`
+        s.update(after_hottest_brake(_aircraft(aircraft), s, cond.brake_temp, cond.oat, cond.pressure_altitude,
+                                     cond.wear, follow=follow))
+    return s
 
 
 def _run_jsbsim_vmbe(aircraft: str, x: dict[str, Any], outputs: tuple[str, ...] = ()) -> dict[str, Any]:

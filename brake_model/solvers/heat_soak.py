@@ -462,14 +462,17 @@ def brakes_on_temp(summary: dict[str, Any], initial_temp: float) -> float:
     return initial_temp if recorded is None else float(recorded) + ZERO_C
 
 
-def after_hottest_brake(ac: AircraftParameters, summary: dict[str, Any], initial_temp: float, oat: float,
+def after_hottest_brake(ac: AircraftParameters, summary: dict[str, Any], initial_temp: float, oat: float | None,
                         pressure_altitude: float = 0.0, wear: float = 0.0, follow: bool = True,
                         history: bool = False) -> dict[str, Any]:
     """:func:`after_stop` for the hottest brake of a stop (:func:`hottest_brake`) from its stack's
     temperature at brakes on (:func:`brakes_on_temp`), on the certification basis of that brake's
-    own share of heat: the one soak of every command and sweep after a stop."""
+    own share of heat, at the OAT [K] (None: ISA at the pressure altitude): the one soak of every
+    command and sweep after a stop."""
+    from brake_model.laws import atmosphere
     energy, heat = hottest_brake(summary)
-    return after_stop(ac, heat, brakes_on_temp(summary, initial_temp), oat, pressure_altitude, wear, follow=follow,
+    oat_k = float(atmosphere.isa_temperature(pressure_altitude)) if oat is None else oat
+    return after_stop(ac, heat, brakes_on_temp(summary, initial_temp), oat_k, pressure_altitude, wear, follow=follow,
                       history=history, heat_share=heat / energy)
 
 
