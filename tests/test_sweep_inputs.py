@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from brake_model.apps.sweep_config import load_config
-from brake_model.errors import DataFileError
+from brake_model.errors import DataFileError, ParameterError
 
 JSBSIM = """
 [sweep]
@@ -173,7 +173,10 @@ def test_invalid_combinations_are_refused_or_skipped(tmp_path):
     assert len(cfg.cases) + len(cfg.skipped) == every and len(cfg.skipped) == len(broken) == 4
     assert set(cfg.cases.index).isdisjoint(cfg.skipped.index)
     assert not ((cfg.cases["vef_kcas"] > 130) | (60_000 - cfg.cases["fuel_kg"] < oew)).any()
-    assert set(cfg.skipped["reason"]) == {"vef_kcas above v1_kcas", "mass_kg - fuel_kg below 33189 kg"}
+    vef, fuel = "vef_kcas above v1_kcas", "mass_kg - fuel_kg below 33189 kg"
+    both = cfg.skipped[(cfg.skipped["vef_kcas"] > 130) & (60_000 - cfg.skipped["fuel_kg"] < oew)]
+    assert len(both) == 1 and both["reason"].iloc[0] == f"{vef}; {fuel}"     # a case that breaks both names both
+    assert set(cfg.skipped["reason"]) == {vef, fuel, f"{vef}; {fuel}"}
 
 
 def test_a_config_of_invalid_combinations_only_is_refused(tmp_path):
@@ -187,7 +190,8 @@ def test_a_config_of_invalid_combinations_only_is_refused(tmp_path):
 
 
 def test_a_sweep_says_what_it_left_out(tmp_path):
-    """The run's summary and the dataset's _sweep.json count the cases left out, by reason."""
+    """The run's summary and the dataset's _sweep.json count the cases left out, by reason (a case
+    that breaks two rules once in the count, under both in the reasons)."""
     import json
 
     import brake_model as bm
@@ -196,6 +200,12 @@ def test_a_sweep_says_what_it_left_out(tmp_path):
     s = bm.sweep(p, out=tmp_path / "out", limit=0).summary
     assert (s["cases"], s["skipped"], s["skipped_reasons"]) == (2, 1, {"vef_kcas above v1_kcas": 1})
     assert json.loads((tmp_path / "out" / "_sweep.json").read_text())["skipped"] == 1
+    # a case that breaks both rules is one case left out, counted under each rule
+    p = config(tmp_path, "vef_kcas = [nan, 120, 140]\nfuel_kg = [5000, 30000]")
+    skipping(p)
+    s = bm.sweep(p, out=tmp_path / "out2", limit=0).summary
+    assert (s["cases"], s["skipped"]) == (2, 4)
+    assert s["skipped_reasons"] == {"vef_kcas above v1_kcas": 2, "mass_kg - fuel_kg below 33189 kg": 3}
 
 
 def test_a_script_that_sweeps_at_its_top_level_is_told_to_guard_it(tmp_path):
@@ -255,3 +265,30 @@ def test_a_sweep_says_whether_its_brake_had_the_energy(tmp_path):
         assert row.available_energy_per_brake_j == s["available_energy_per_brake_j"]
         assert row.within_available_energy == s["within_available_energy"]
     assert list(df["within_available_energy"]) == [True, False]
+
+
+def test_a_config_dict_is_its_file(tmp_path):
+    """A dict of the config's tables is the config its TOML file is: the same cases and digest (a
+    dataset the file made resumes from the dict), its grid axes may be tuples or numpy arrays; a
+    table that is not one, or a key that is not text, is refused in one line naming it."""
+    import numpy as np
+
+    import brake_model as bm
+    text = ('[sweep]\nmodel = "point-mass-rto"\naircraft = "B737-800"\nname = "d"\n'
+            '[grid]\nv1_kcas = [120, 150]\nslope_pct = [0, 1]\n[fixed]\nmass_kg = 60000\n')
+    p = tmp_path / "cfg.toml"
+    p.write_text(text)
+    as_dict = {"sweep": {"model": "point-mass-rto", "aircraft": "B737-800", "name": "d"},
+               "grid": {"v1_kcas": (120, 150), "slope_pct": np.array([0, 1])}, "fixed": {"mass_kg": np.float64(60000)}}
+    a, b = load_config(p), load_config(as_dict)
+    assert a.digest == b.digest and a.cases.equals(b.cases)
+    out = tmp_path / "out"
+    bm.sweep(p, out=out, workers=1)
+    again = bm.sweep(as_dict, out=out, workers=1).summary
+    assert (again["already_done"], again["ran"]) == (4, 0)
+    with pytest.raises(DataFileError, match=r"^config: \[fixed\] must be a table$"):
+        load_config({**as_dict, "fixed": [1]})
+    with pytest.raises(ParameterError, match=r"config.grid\[1\]") as e:
+        load_config({**as_dict, "grid": {1: [2]}})
+    assert "\n" not in str(e.value)
+    assert load_config({**as_dict, "sweep": {"model": "point-mass-rto", "aircraft": "B737-800"}}).name == "config"

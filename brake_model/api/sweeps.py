@@ -36,13 +36,14 @@ def _not_in_a_worker_import() -> None:
 
 
 @recorded
-def sweep(config: str | Path, *, out: str | Path | None = None, workers: int | None = None,
+def sweep(config: str | Path | dict, *, out: str | Path | None = None, workers: int | None = None,
           scheduler: str | None = None, limit: int | None = None, retry_failed: bool = False,
           max_cases: int | None = None, allow_many_workers: bool = False, dashboard: str | None = None,
           progress: bool = False, repair: bool = False, tls_ca_file: str | None = None, tls_cert: str | None = None,
           tls_key: str | None = None) -> SweepResult:
     """Run the cases of the sweep ``config`` (a TOML file: its model, aircraft, physics set, grid,
-    random ranges and outputs) that the dataset ``out`` (default out/sweeps/NAME) does not hold
+    random ranges and outputs; or a dict of the same tables, ``{"sweep": {...}, "grid": {...}}``,
+    whose grid axes may be tuples or numpy arrays, named ``config`` by default) that the dataset ``out`` (default out/sweeps/NAME) does not hold
     yet, on ``workers`` local worker processes (default 2: a sweep is parallel by nature) or on the
     Dask cluster at ``scheduler``; a rerun resumes. ``repair`` sets aside the parts that cannot be
     read (their cases run again) and writes a damaged _sweep.json anew. A ``tls://`` scheduler
@@ -55,7 +56,7 @@ def sweep(config: str | Path, *, out: str | Path | None = None, workers: int | N
     from brake_model.apps.sweep_cluster import check_scheduler, security
     if max_cases is not None and not 1 <= max_cases <= 20_000_000:
         raise ParameterError("max_cases", max_cases, "-", "[1, 20000000]")
-    cfg = load_config(Path(config), max_cases=max_cases)
+    cfg = load_config(config if isinstance(config, dict) else Path(config), max_cases=max_cases)
     flags.check_workers(workers, allow_many_workers, many_flag=True)
     if workers is not None and scheduler is not None:
         raise ParameterError("workers", workers, "-", "not given with scheduler", "a cluster has its own workers")
@@ -71,7 +72,12 @@ def sweep(config: str | Path, *, out: str | Path | None = None, workers: int | N
                     dashboard=dashboard, retry_failed=retry_failed, repair=repair, security=sec)
     summary = {"out": str(run.out), "aircraft": cfg.aircraft, "physics": cfg.physics, "model": cfg.model,
                "cases": run.total, "skipped": 0 if cfg.skipped is None else len(cfg.skipped),
-               "skipped_reasons": {} if cfg.skipped is None else {k: int(n) for k, n in cfg.skipped["reason"].value_counts().items()},
+               "skipped_reasons": {} if cfg.skipped is None else _by_rule(cfg.skipped["reason"]),
                "already_done": run.already, "ran": run.ran, "failed": run.failed,
                "wall_time_s": run.wall_s, "cases_per_s": run.ran / run.wall_s if run.wall_s > 0 else None}
     return SweepResult("sweep", summary, f"Sweep {cfg.name} ({cfg.model}, {cfg.aircraft}, {cfg.physics} physics)")
+
+
+def _by_rule(reasons: Any) -> dict[str, int]:
+    """How many skipped cases break each rule (a case that breaks two counts under both)."""
+    return {k: int(n) for k, n in reasons.str.split("; ").explode().value_counts().items()}

@@ -46,7 +46,7 @@ import numpy as np
 import pandas as pd
 
 from brake_model.apps.flags import QUANTITIES
-from brake_model.errors import DataFileError, ParameterError
+from brake_model.errors import DataFileError, ParameterError, Shown
 from brake_model.vocabulary import LANDING_BRAKINGS
 
 # ----------------------------------------------------------------------------- the models' inputs
@@ -156,6 +156,23 @@ def _err(path: Path, msg: str) -> DataFileError:
 MAX_CONFIG_BYTES = 1 << 20
 #: a sweep's name is a folder name (out/sweeps/NAME), never a path
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}")
+
+
+def toml_shaped(config: dict, where: str = "config") -> dict[str, Any]:
+    """A config given as a dict, as its TOML file would read: tuples and numpy arrays as lists,
+    numpy numbers as Python's; a key that is not text is refused in one line."""
+    def shaped(v: Any, at: str) -> Any:
+        if isinstance(v, dict):
+            for k in v:
+                if not isinstance(k, str):
+                    raise ParameterError(f"{at}[{k!r}]", Shown(k), "-", "a key that is text, as a TOML file's")
+            return {k: shaped(x, f"{at}.{k}") for k, x in v.items()}
+        if isinstance(v, (np.ndarray, np.generic)):
+            v = v.tolist()             # a list, or a Python number
+        if isinstance(v, (list, tuple)):
+            return [shaped(x, at) for x in v]
+        return v
+    return shaped(config, where)
 
 
 def read_toml(path: Path, name: str = "CONFIG") -> dict[str, Any]:
@@ -352,7 +369,7 @@ def _relations(path: Path, cases: pd.DataFrame, ac: Any, invalid: str) -> tuple[
     """The rules between inputs that the command line has (the engine fails at or below V1; without
     its fuel the airplane weighs at least its operating empty mass): "refuse" names the first case
     that breaks one, "skip" leaves every such case out. Returns (the cases kept, the cases left out
-    with their ``reason``; None when refusing)."""
+    with their ``reason``, every rule they break joined by "; "; None when refusing)."""
     from brake_model.apps.flags import mass_range
     rules = []
     if "vef_kcas" in cases and "v1_kcas" in cases:      # (NaN: no engine failure, never broken)
@@ -370,17 +387,22 @@ def _relations(path: Path, cases: pd.DataFrame, ac: Any, invalid: str) -> tuple[
         if bad.any() and invalid == "refuse":
             raise _err(path, refusal(cases[bad].iloc[0]) + " (sweep.invalid_combinations = 'skip' leaves such "
                              "cases out)")
-        reason[bad & (reason == "")] = words
+        # a case that breaks both rules names both (the summary counts it under each)
+        reason[bad] = reason[bad].where(reason[bad] == "", reason[bad] + "; ") + words
     if invalid == "refuse":
         return cases, None
     out = reason != ""
     return cases[~out], cases[out].assign(reason=reason[out])
 
 
-def load_config(path: Path, max_cases: int | None = None) -> SweepConfig:
-    """Read and validate a sweep config; every problem names the key, before any case runs. A
-    config of more than ``max_cases`` cases (default MAX_CASES) is refused."""
-    raw = read_toml(path)
+def load_config(path: Path | dict, max_cases: int | None = None) -> SweepConfig:
+    """Read and validate a sweep config, a TOML file or a dict of its tables (:func:`toml_shaped`;
+    its refusals name it "config", its default name too); every problem names the key, before any
+    case runs. A config of more than ``max_cases`` cases (default MAX_CASES) is refused."""
+    if isinstance(path, dict):
+        raw, path = toml_shaped(path), Path("config")
+    else:
+        raw = read_toml(path)
     model, seed, outputs, aircraft, name, physics, invalid = _sweep_table(raw, path)
     from brake_model.params import load_aircraft
     ac = load_aircraft(aircraft, physics=physics)    # fails now with a clear error for an unknown aircraft
@@ -399,8 +421,17 @@ def load_config(path: Path, max_cases: int | None = None) -> SweepConfig:
     # the physics set is part of what the dataset holds, given or by default
     # (and what an invalid combination does: the default said or not, one config)
     normal = {**raw, "physics": physics, "sweep": {**raw["sweep"], "invalid_combinations": invalid}}
-    digest = hashlib.sha256(json.dumps(normal, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    digest = hashlib.sha256(json.dumps(_numbers_as_values(normal), sort_keys=True, default=str).encode()).hexdigest()[:16]
     return SweepConfig(model, aircraft, seed, outputs, cases, digest, name, physics, skipped)
+
+
+def _numbers_as_values(v: Any) -> Any:
+    """The config with each whole float as its integer (60000.0 and 60000 are one mass: one digest)."""
+    if isinstance(v, dict):
+        return {k: _numbers_as_values(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_numbers_as_values(x) for x in v]
+    return int(v) if isinstance(v, float) and v.is_integer() else v
 
 
 def _check_airplane_cases(path: Path, cases: pd.DataFrame, ranges: dict[str, tuple[float, float]], ac: Any) -> None:
