@@ -76,6 +76,7 @@ def data(ctx) -> pd.DataFrame:
                          "peak_min": [float(peak.time[int(np.argmax(peak.temps[hs.I]))]) / 60.0],
                          "jsbsim_cells": [jcells], "jsbsim_mftlb": [_jsbsim_table1(ac, jcells)],
                          "qrh": [_qrh_adjustments(ac)], "qrh_touchdown_kias": [qrh_touchdown_kias(ac)],
+                         "light_landing": [light_landing_excess(ac, _grid(ctx.quick))],
                          "qrh_sensitivity": [_qrh_sensitivities(ac)],
                          "reverse_fit": [_reverse_fit(ac, ctx.quick)]})
 
@@ -100,6 +101,40 @@ def qrh_touchdown_kias(ac) -> float:
     from brake_model.units import KT
     speeds = landing_speeds(ac, schedule_grid(), pub.landing_distance_reverse()["conditions"]["reference_mass_kg"])[0]
     return float(np.mean(speeds)) / KT
+
+
+def _published_reference(mass: float, cas: float) -> float:
+    """The published Table 1 at sea level, 15 C [M ft-lb], linear in the mass and the brakes-on
+    speed between its cells."""
+    t1 = pub.schedule_737_800()["table1"]
+    ax, values = t1["axes"], np.array(t1["values"])[:, t1["axes"]["oat_c"].index(15), :, 0]
+    w, v = np.array(ax["weight_1000kg"]) * 1000.0, np.array(ax["brakes_on_speed_kias"]) * KT
+    by_mass = [float(np.interp(cas, v, row)) for row in values]
+    return float(np.interp(mass, w[::-1], by_mass[::-1]))
+
+
+def light_landing_excess(ac, g) -> dict[str, float]:
+    """What the published no-reverse max-manual row asks of the schedule's lightest landings (sea
+    level, ISA, its normal touchdowns): that row's energy per brake at each landing's published
+    reference energy over the landing's kinetic energy per brake at the touchdown (the wheels' spin
+    in it), and the net forward force [share of the rated thrust of every engine] that would put
+    that much into the brakes over the model's max-manual braking distance with no drag and no
+    rolling resistance (the certification basis holds the tire's slip); and the model's own max-manual energy over the same kinetic energy:
+    the means over the landings."""
+    from brake_model.apps.landing import Landing, run_point_mass
+    from brake_model.apps.schedule import landing_speeds, masses
+    row, cols = pub.table2_rows()[(False, "max-manual")], pub.table2_columns()
+    m, n = masses(ac, g)[0], ac.airplane.braked_wheels
+    ratio, force, model = [], [], []
+    for v in landing_speeds(ac, g, m)[0]:
+        stop = run_point_mass(ac, Landing(mass=m, touchdown_cas=v, braking="max-manual", soak=False))
+        energy = float(np.interp(_published_reference(m, v), cols, row)) * MFTLB * n
+        ke = stop["kinetic_energy_at_brakes_on_j"]
+        ratio.append(energy / ke)
+        model.append(stop["brake_energy_worst_brake_j"] * n / ke)
+        force.append((energy - ke) / stop["braking_distance_m"] / (ac.airplane.engines * ac.engines.max_thrust_per_engine))
+    return {"mass_kg": m, "energy_over_kinetic": float(np.mean(ratio)), "thrust_share": float(np.mean(force)),
+            "model_over_kinetic": float(np.mean(model))}
 
 
 def _qrh_adjustments(ac) -> dict[str, float]:
@@ -245,11 +280,22 @@ def _table1_rows(df, ctx) -> list[dict]:
     return rows
 
 
+def _light_words(df) -> str:
+    """The published max-manual row at the lightest landings against their own energy, in words."""
+    x = df.light_landing.iloc[0]
+    return (f"the published max-manual row at the lightest landings ({x['mass_kg'] / 1000:.1f} t, its normal touchdowns) is "
+            f"{x['energy_over_kinetic']:.2f} times their kinetic energy per brake, which a landing could put into "
+            f"its brakes only with a net forward force of {100 * x['thrust_share']:.0f} % of the rated thrust through "
+            "the stop and no drag or rolling resistance (the ground idle is 1-5 %: notes/research/"
+            f"engine_rundown.md; the model's landings put {x['model_over_kinetic']:.2f} of it into the brakes): the "
+            "published rows hold more than the energy of those landings, a margin or a basis Boeing does not state")
+
+
 #: what the Table 2 rows that miss say, by the reverse and the way they miss (hypotheses, not fits)
 _TABLE2_MISS = {
     (True, "above"): "above the published row, most at the low columns (slow landings): the published reverse rows "
                      "imply more reverse or drag credit at low speed than the detent reverse the model holds to 60 kt",
-    (False, "below"): "below the published row at the low columns (light landings): there the drag carries most "
+    (False, "below"): "below the published row at the low columns (light landings): {light}; there the drag carries most "
                       "of an autobrake-1 or -2 stop (about 0.85 m/s^2 of autobrake 1's 1.22 at 45 t and 120 kt, "
                       "flaps 30 with every spoiler panel out, the host's CD 0.135 on 124.6 m^2), and the published "
                       "landing takes more of the reference (the RTO's) energy than the model's; with the ground "
@@ -304,7 +350,7 @@ def _table2_rows(df, ctx) -> list[dict]:
         # the issue's tolerance: 10 % or 1.5 million ft-lb, the larger; the row's worst column in its units
         err = [(c, m - p, (m - p) / max(0.1 * p, 1.5)) for c, m, p in zip(cols, model, published) if m is not None]
         col, diff, worst = max(err, key=lambda ce: abs(ce[2]))
-        reason = _TABLE2_MISS.get((rev, "above" if worst > 0 else "below"), "")
+        reason = _TABLE2_MISS.get((rev, "above" if worst > 0 else "below"), "").format(light=_light_words(df))
         calibrated = rev and braking != "max-manual"
         rows.append(ctx.check(f"Table 2: {'reverse' if rev else 'no reverse'}, {braking}: worst column (at {col:g}) in "
                               "units of its tolerance", abs(worst), "-", abs(worst) <= 1.0,
