@@ -1,2 +1,2 @@
 """The package's version (pyproject.toml's), in a module of its own: what records it imports nothing else."""
-__version__ = "0.6.0"
+__version__ = "0.7.0"

@@ -157,6 +157,9 @@ class ScheduleGrid:
     mass: tuple[float, ...] = ()
     #: how a refusal of a changed key names it ("grid." for a dict, "FILE: " for a grid file)
     where: str = "grid."
+    #: the brakes' wear fraction the schedule is made for [-] (0 new, 1 fully worn): its stops', its
+    #: cooling's and its zones' heat sink (the caution zone's is at least the physics set's own)
+    wear: float = 0.0
 
 
 #: the keys of a [schedule.NAME] table (brake_model.apps.schedule_grid checks a change of each)
@@ -175,6 +178,10 @@ def schedule_grid(name: str = "cooling", changes: dict[str, Any] | None = None, 
     ``origin`` (where they come from) added to its description."""
     from brake_model.units import FT
     t = dict(_table("schedule", name, SCHEDULE_KEYS, SCHEDULE_OPTIONAL))
+    if t["worst_oat_c"] < t["ground_oat_c"]:     # the folder's own table (grid_from checks the changes)
+        raise DataFileError(f"{scenarios_dir() / 'paper.toml'}: [schedule.{name}] worst_oat_c = {t['worst_oat_c']:g} C "
+                            f"is below ground_oat_c = {t['ground_oat_c']:g} C: the caution zone's hottest day is no "
+                            "colder than the melt zone's and the ground cooling's day")
     if changes:
         t.update(changes)
         t["description"] = f"{t.get('description', '')} ({origin})" if origin else t.get("description", "")

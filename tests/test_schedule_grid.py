@@ -178,3 +178,15 @@ def test_a_mass_outside_the_airplane_is_named_as_the_file_names_it(tmp_path):
     with pytest.raises(ParameterError, match=r"heavy.toml: mass_kg = 500000 kg is outside \[") as e:
         bm.cooling_schedule("B737-800", grid=str(path), adjusted=False)
     assert "\n" not in str(e.value)
+
+
+def test_a_scenario_folder_whose_hottest_day_is_colder_is_refused_in_one_line(tmp_path):
+    """A scenario folder's own grid is held to the relation a grid file is: the caution zone's
+    hottest day no colder than the ground cooling's day (else the zone would start above the
+    melt zone)."""
+    from helpers import coarse_scenarios
+    env = coarse_scenarios(tmp_path / "sc", worst_oat_c="10.0")
+    p = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-800", "--json"],
+                       capture_output=True, text=True, env=env)
+    assert p.returncode == 2 and p.stderr.count("\n") == 1
+    assert "worst_oat_c = 10 C is below ground_oat_c = 15 C" in p.stderr and "paper.toml" in p.stderr

@@ -171,6 +171,14 @@ def test_the_best_estimate_turnaround_brakes_as_the_point_mass_model():
         bm.turnaround("B787-8", landing_mass_kg=120_000.0, takeoff_mass_kg=120_000.0, brakes_on_gs_kt=210.0)
 
 
+def test_the_command_line_names_the_flag_of_an_rto_that_would_fly(capsys):
+    """The refusal of an RTO the airplane would fly through names the flag the user typed."""
+    assert main(["turnaround", "--aircraft", "B737-800", "--landing-mass-kg", "60000", "--takeoff-mass-kg", "42000",
+                 "--brakes-on-gs-kt", "200"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--brakes-on-gs-kt = 200 kt" in err and "brakes_on_gs_kt" not in err
+
+
 def test_a_turnaround_whose_plugs_melt_after_the_landing_is_not_fit_for_the_takeoff():
     """The verdict: a heavy, fast landing at a hot, high airport melts the plugs in its soak; the
     airplane is then not fit for the takeoff, whatever its stack and V_MBE say; a light landing
@@ -193,3 +201,68 @@ def test_a_gear_down_turnaround_on_a_hot_day_cools_in_that_days_air():
                       pressure_altitude_ft=5000.0, oat_c=40.0, turnaround_cooling="gear-down",
                       turnaround_min=60.0).summary
     assert s["fuse_plug_temp_at_takeoff_c"] >= 40.0 and s["wheel_temp_at_takeoff_c"] >= 40.0
+
+
+def _network_turnaround(**kw):
+    import brake_model as bm
+    base = dict(landing_mass_kg=58_000.0, takeoff_mass_kg=66_000.0, brakes_on_gs_kt=150.0, turnaround_min=30.0)
+    return bm.turnaround("B737-800", **{**base, **kw})
+
+
+def test_the_best_estimate_turnaround_follows_the_heat_network():
+    """The best-estimate set takes the brake through the heat network (the cooling schedule's
+    calibrated heat path): the landing's stack is the heat-stack law's adiabatic temperature after
+    its heat, the available energy and V_MBE at the takeoff are Eq 24's and the V_MBE search's at the
+    network's stack, the limit is judged on the sensor's reading, and the history ends the
+    turnaround's soak where the summary's stack is; the paper set keeps its lumped stack."""
+    import brake_model as bm
+    from brake_model.paper.analytic import energy_budget
+    from brake_model.solvers import heat_soak as hs
+    ac = bm.load_aircraft("B737-800", physics="best-estimate")
+    r = _network_turnaround()
+    s = r.summary
+    assert s["takeoff_limit_on"] == "indicated"
+    heat = s["landing_brake_heat_per_brake_j"]
+    brake_temp = 65.0 + ZERO_C                              # the API's default stack before the landing
+    assert s["peak_brake_temp_after_landing_c"] + ZERO_C == pytest.approx(hs.stack_temp_after(ac, heat, brake_temp),
+                                                                          rel=1e-12)
+    t = s["brake_temp_at_takeoff_c"] + ZERO_C
+    assert s["available_energy_at_takeoff_j"] == pytest.approx(energy_budget(ac, 0.0, t).abe, rel=1e-12)
+    assert s["vmbe_at_takeoff_gs_kt"] * KT == pytest.approx(
+        float(vmbe_for(ac, 66_000.0, brake_temp=t, wear=0.0).result.ground_speed), rel=1e-12)
+    assert s["below_limit_at_takeoff"] is (s["indicated_temp_at_takeoff_c"] <= s["takeoff_limit_c"])
+    h = r.history
+    before_rto = h[h.event == "taxi-out"].brake_temp_c.iloc[-1]
+    assert before_rto == pytest.approx(s["brake_temp_at_takeoff_c"], rel=1e-12)
+    # the finding that made it: after a short turnaround the paper's lumped stack, cooling at its
+    # constant coefficient, is far colder than the calibrated network's stack and its sensor
+    p = _network_turnaround(physics="paper").summary
+    assert p["takeoff_limit_on"] == "heat-stack"
+    assert s["brake_temp_at_takeoff_c"] > p["brake_temp_at_takeoff_c"] + 50.0
+    assert s["vmbe_at_takeoff_gs_kt"] < p["vmbe_at_takeoff_gs_kt"]
+
+
+def test_the_ground_cooling_needed_brings_the_reading_to_the_limit():
+    """The wait the best-estimate turnaround asks for is the one after which the sensor reads the
+    limit at the takeoff: a turnaround of that length reads it (to the soak's step), a longer one
+    below it, a shorter one above."""
+    limit = 200.0
+    need = _network_turnaround(takeoff_limit_c=limit).summary["ground_cooling_needed_min"]
+    assert need is not None and need > 30.0
+    at = _network_turnaround(takeoff_limit_c=limit, turnaround_min=need).summary
+    assert at["indicated_temp_at_takeoff_c"] == pytest.approx(limit, abs=0.5)
+    assert _network_turnaround(takeoff_limit_c=limit, turnaround_min=need + 10).summary["below_limit_at_takeoff"]
+    assert not _network_turnaround(takeoff_limit_c=limit, turnaround_min=need - 10).summary["below_limit_at_takeoff"]
+
+
+def test_a_reading_that_still_rises_is_waited_out():
+    """The sensor lags the stack: right after a heavy landing it reads below a limit it passes a few
+    minutes later. The wait asked for is after the reading's peak, not the first moment it reads
+    below the limit: no turnaround shorter than the wait is fit on the reading."""
+    kw = dict(taxi_stops_in=0, taxi_stops_out=0, takeoff_limit_c=150.0)
+    s = _network_turnaround(turnaround_min=0.0, **kw).summary
+    assert s["below_limit_at_takeoff"] and s["indicated_temp_at_takeoff_c"] < 150.0      # not yet warm
+    need = s["ground_cooling_needed_min"]
+    assert need > 20.0
+    for m in (5.0, 15.0, need - 5.0):
+        assert not _network_turnaround(turnaround_min=m, **kw).summary["below_limit_at_takeoff"], m

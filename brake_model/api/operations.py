@@ -2,6 +2,7 @@
 RTO) and :func:`cooling_schedule` (the brake cooling schedule made from the model)."""
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable
 
@@ -52,7 +53,8 @@ def turnaround(aircraft: str | AircraftParameters, *, landing_mass_kg: float, ta
                        taxi_stops_out=inp.si("taxi_stops_out", taxi_stops_out),
                        turnaround=inp.si("turnaround_min", turnaround_min),
                        cooling="airborne" if cooling == "gear-down" else "ground", ambient=oat, initial_temp=temp,
-                       takeoff_limit=limit, wear=inp.si("wear", wear), pressure_altitude=alt)
+                       takeoff_limit=limit, wear=inp.si("wear", wear), pressure_altitude=alt,
+                       heat_path=ac.physics.turnaround_heat_path)
         if ac.physics.turnaround_stops == "point-mass":
             x = point_mass_stops(ac, x)
         res = run_turnaround(ac, x)
@@ -110,7 +112,8 @@ def _stop_bar(total: int) -> Callable[[], None]:
 @recorded
 def cooling_schedule(aircraft: str | AircraftParameters, *, model: str = "point-mass", workers: int = 1,
                      physics: str = "best-estimate", progress: bool | Callable[[int], Callable[[], None]] | None = None,
-                     adjusted: bool = True, grid: str | Path | dict | None = None) -> ScheduleResult:
+                     adjusted: bool = True, grid: str | Path | dict | None = None,
+                     wear: float = 0.0) -> ScheduleResult:
     """The brake cooling schedule made from the model (the layout of Boeing's QRH schedule): the
     reference energy of the RTO by mass, OAT, altitude and brakes-on speed, the adjusted energy of
     each event, the cooling times, the zones; the stops through the ``model`` ("point-mass" or
@@ -120,7 +123,11 @@ def cooling_schedule(aircraft: str | AircraftParameters, *, model: str = "point-
     leaves out the adjusted-energy table (its landings: most of the stops). ``grid``: the shipped
     grid (None), or it with some of its keys changed, a dict or a TOML file's path of them
     (``oat_c = [0, 20, 40]``, ``mass_points = 5``: :mod:`brake_model.apps.schedule_grid`; the
-    summary's ``conditions.grid`` says what changed). Summary: ``brake-model cooling-schedule --json``."""
+    summary's ``conditions.grid`` says what changed). ``wear``: the brakes' wear fraction the
+    schedule is made for (0 new, as the manufacturer's tables; the stops, the cooling minutes, the
+    no-special-procedure limit and the melt zone take that heat sink, the best-estimate caution
+    zone stays the fully worn one's; ``conditions.wear`` records it). Summary:
+    ``brake-model cooling-schedule --json``."""
     from brake_model.apps import flags
     from brake_model.apps.schedule import build_schedule
 
@@ -137,8 +144,9 @@ def cooling_schedule(aircraft: str | AircraftParameters, *, model: str = "point-
             raise ParameterError("aircraft", "(a loaded parameter set)", "-", "an ID, ID:variant or a path",
                                  "the worker processes load the parameter set themselves")
         from brake_model.apps.schedule_grid import grid_from
-        g = grid_from(grid)
+        g = dataclasses.replace(grid_from(grid), wear=inp.si("wear", wear))
         sched = build_schedule(ac, m, grid=g, progress=bar, workers=workers, aircraft=spec,
                                adjusted=inp.switch("adjusted", adjusted))
-        return ScheduleResult("cooling-schedule", sched, f"{ac.display_name} ({m} model, {ac.physics.name} physics)")
+        worn = f", brakes {g.wear:.0%} worn" if g.wear else ""
+        return ScheduleResult("cooling-schedule", sched, f"{ac.display_name} ({m} model, {ac.physics.name} physics{worn})")
     return tracked(run)

@@ -17,6 +17,7 @@ take no reverse credit (14 CFR 25.109(f)).
 """
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any, Callable
 
@@ -207,7 +208,7 @@ def _air(cas: float, pressure_altitude: float, oat: float) -> tuple[float, float
 def no_special_procedure_heat(ac: AircraftParameters, g: ScheduleGrid) -> float | None:
     """The best-estimate set's no-special-procedure limit, as heat per brake [J]: the lowest
     event whose indicated peak (the sensor's, on the ground in still air at the ISA day's OAT, the
-    brake at the OAT before) reaches the dispatch limit (the 737NG: its display's warm-brake
+    brake at the OAT before, its heat sink at the grid's wear) reaches the dispatch limit (the 737NG: its display's warm-brake
     threshold; the A320 FCTM's 150 C otherwise), so that the brake is fit for the next takeoff
     without a wait."""
     limit = ac.wheel_thermal.dispatch_limit  # type: ignore[union-attr]
@@ -215,7 +216,7 @@ def no_special_procedure_heat(ac: AircraftParameters, g: ScheduleGrid) -> float 
         raise ParameterError("aircraft", ac.label, "-", "a set with wheel_thermal.dispatch_limit_c",
                              f"the {ac.physics.name} set's no-special-procedure limit is the dispatch limit")
     ground = [hs.ground_phase(g.soak_time, g.ground_oat, g.ground_pressure_altitude)]
-    return hs.lowest_energy_reaching(ac, ground, g.ground_oat, hs.I, limit)
+    return hs.lowest_energy_reaching(ac, ground, g.ground_oat, hs.I, limit, wear=g.wear)
 
 
 def criterion(ac: AircraftParameters, g: ScheduleGrid) -> tuple[int | None, float, str]:
@@ -283,7 +284,7 @@ def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_from_j: float | 
     energy ``melt_from_j`` [J, certification basis] (the melt zone has no cooling time: clear the
     runway, stay away from the gear), and for an energy beyond the heat sink's specific-heat law
     (a stack far hotter than any melt zone). ``crit``: :func:`criterion`'s answer, when the caller has it."""
-    net = hs.network(ac)
+    net = hs.network(ac, g.wear)
     node, target, _ = crit or criterion(ac, g)
     start = g.ground_oat
     phases = _phases(net, g)
@@ -294,7 +295,7 @@ def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_from_j: float | 
     for e in g.cooling_energy:
         melts = melt_from_j is not None and e >= melt_from_j
         try:
-            ts = None if melts else hs.stack_temp_after(ac, e * heat_share, start)
+            ts = None if melts else hs.stack_temp_after(ac, e * heat_share, start, g.wear)
         except ValueError:          # beyond the heat sink's specific-heat law: far past any melt zone
             ts, melts = None, True
         for key, ph in phases.items():
@@ -322,25 +323,25 @@ def cooling_times(ac: AircraftParameters, g: ScheduleGrid, melt_from_j: float | 
 def zones(ac: AircraftParameters, g: ScheduleGrid, heat_share: float = 1.0,
           nsp_heat: float | None = None) -> dict:
     """The schedule's zones [million ft-lb per brake, the certification basis: the heat the
-    physics finds over ``heat_share``]. The fuse-plug melt zone from the lowest energy that melts
-    the plug of a new brake on the ISA day. No special procedure up to: the paper set, the energy
+    physics finds over ``heat_share``], for brakes at the grid's wear (new in the shipped grid). The
+    fuse-plug melt zone from the lowest energy that melts the plug on the ISA day. No special procedure up to: the paper set, the energy
     that takes the stack from the OAT to the MBE reference temperature (Eq 24's residual zero);
     the best-estimate set, the energy whose indicated peak reaches the dispatch limit (no wait:
     :func:`criterion`). The caution zone (the plugs may melt) from: the paper set, the lowest melt
     energy on the table's hottest day; the best-estimate set, that of a fully worn heat sink on the
-    hottest day (worn brakes run up to 30 % hotter: Boeing Aero, 'Managing uneven brake
+    hottest day, whatever the grid's wear (worn brakes run up to 30 % hotter: Boeing Aero, 'Managing uneven brake
     temperatures'). ``nsp_heat``: the best-estimate limit's heat [J], when the caller has it."""
     hsk = ac.heat_stack
     assert hsk is not None
     n = ac.airplane.braked_wheels
     ground = [hs.ground_phase(g.soak_time, g.ground_oat, g.ground_pressure_altitude)]
-    melt = hs.lowest_melting_energy(ac, ground, g.ground_oat)
+    melt = hs.lowest_melting_energy(ac, ground, g.ground_oat, wear=g.wear)
     hot = caution_heat(ac, g)
     if ac.physics.cooling_criterion == "no-special-procedure-heat":
         nsp = nsp_heat if nsp_heat is not None else no_special_procedure_heat(ac, g)
     else:
         assert ac.airplane.mbe_reference_brake_temp is not None
-        nsp = hsk.stored_heat(0.0, g.ground_oat, ac.airplane.mbe_reference_brake_temp) / n
+        nsp = hsk.stored_heat(g.wear, g.ground_oat, ac.airplane.mbe_reference_brake_temp) / n
 
     def cert(x: float | None) -> float | None:
         return None if x is None else x / heat_share / MFTLB
@@ -414,8 +415,18 @@ def wind_rule(ac: AircraftParameters, g: ScheduleGrid, run: Runner) -> dict:
                     "in the energy (a wind credited as in the takeoff data, 14 CFR 25.105(d)(1))"}
 
 
+def _worn(run: Runner, wear: float) -> Runner:
+    """``run`` with every stop's brakes at ``wear``."""
+    def worn(a: AircraftParameters, x: Landing) -> dict[str, Any]:
+        return run(a, dataclasses.replace(x, wear=wear))
+    return worn
+
+
 def _stop_tables(ac: AircraftParameters, g: ScheduleGrid, run: Runner, adjusted: bool) -> tuple[dict, dict, dict]:
-    """The tables made of stops: the reference energy, the wind rule, the adjusted energy."""
+    """The tables made of stops: the reference energy, the wind rule, the adjusted energy; every
+    stop with the grid's wear (its heat sink's temperature, which the friction's fade follows)."""
+    if g.wear:
+        run = _worn(run, g.wear)
     ref = reference_energy(ac, g, run)
     adj = adjusted_energy(ac, g, ref, run) if adjusted else {
         "reference_energy_mftlb": [round(e / MFTLB, 9) for e in g.reference_energy], "energy_mftlb": {}, "fit_max_deviation_mftlb": {},
@@ -463,9 +474,10 @@ def build_schedule(ac: AircraftParameters, model: str = "point-mass", grid: Sche
 def caution_heat(ac: AircraftParameters, g: ScheduleGrid) -> float | None:
     """The start of the caution zone as heat per brake [J] (:func:`zones`): the lowest heat that
     melts a fuse plug on the grid's hottest day, the brake at that OAT before the event; a fully
-    worn heat sink in the best-estimate set, a new one in the paper set (None: none melts)."""
+    worn heat sink in the best-estimate set (the zone covers every brake the schedule may be used
+    for), one at the grid's wear in the paper set (None: none melts)."""
     hot_day = [hs.ground_phase(g.soak_time, g.worst_oat, g.ground_pressure_altitude)]
-    worn = 1.0 if ac.physics.cooling_criterion == "no-special-procedure-heat" else 0.0
+    worn = 1.0 if ac.physics.cooling_criterion == "no-special-procedure-heat" else g.wear
     return hs.lowest_melting_energy(ac, hot_day, g.worst_oat, wear=worn)
 
 
@@ -477,10 +489,11 @@ def airport_words(pressure_altitude_ft: float) -> str:
 def conditions(g: ScheduleGrid) -> dict[str, Any]:
     """The conditions the schedule's minutes and zones are made for (the grid's, in their units):
     the ground soak's still air, the gear-down air, the soak's length, the hottest day of the
-    caution zone, the grid's own description."""
+    caution zone, the brakes' wear, the grid's own description."""
     return {"ground_cooling": f"still air at {g.ground_oat - ZERO_C:g} C, {airport_words(g.ground_pressure_altitude / FT)}",
             "gear_down_cooling": f"{g.gear_down_cas / KT:g} KIAS at {g.gear_down_pressure_altitude / FT:,.0f} ft",
-            "soak_time_min": g.soak_time / 60.0, "hottest_day_c": g.worst_oat - ZERO_C, "grid": g.description}
+            "soak_time_min": g.soak_time / 60.0, "hottest_day_c": g.worst_oat - ZERO_C, "wear": g.wear,
+            "grid": g.description}
 
 
 def finite(x: Any) -> bool:

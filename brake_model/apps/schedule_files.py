@@ -35,8 +35,9 @@ def schedule_tables(s: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-#: what made a schedule, the leading columns of each of its CSV files (a file copied alone still says it)
-MADE_BY = ("aircraft", "physics", "model", "brake_model_version")
+#: what made a schedule and for which brakes, the leading columns of each of its CSV files (a file
+#: copied alone still says it: a worn brakes' schedule is not taken for new brakes')
+MADE_BY = ("aircraft", "physics", "model", "wear", "brake_model_version")
 
 
 def write_schedule(s: dict[str, Any], out: Path, title: str) -> list[Path]:
@@ -44,6 +45,7 @@ def write_schedule(s: dict[str, Any], out: Path, title: str) -> list[Path]:
     an HTML page with all of it; returns the paths."""
     from brake_model._version import __version__
     made = {"aircraft": s["aircraft"], "physics": s.get("physics", ""), "model": s["model"],
+            "wear": s.get("conditions", {}).get("wear", 0.0),
             "brake_model_version": s.get("brake_model_version", __version__)}
     tables = schedule_tables(s)
     paths = []

@@ -20,8 +20,8 @@ from brake_model._checks import check
 from brake_model.paper.analytic import cooling_curve_for, energy_budget, oxidation_margin, vmbe_for
 from brake_model.errors import LiftOffError, ParameterError
 from brake_model.params import AircraftParameters
-from brake_model.solvers.heat_soak import after_stop
-from brake_model.units import KT, ZERO_C
+from brake_model.solvers.heat_soak import I, after_stop
+from brake_model.units import KT, MFTLB, ZERO_C
 
 
 @dataclass(frozen=True)
@@ -62,6 +62,10 @@ class Turnaround:
     rto_heat_share: float = 1.0
     wear: float = 0.0
     pressure_altitude: float = 0.0      #: the airport's [m]: the heat soaks' still air (the lumped stack's h_ground is constant)
+    #: the brake's temperatures through the sequence: "lumped" (the paper's lumped stack, C11-C12,
+    #: the takeoff limit on its temperature) or "network" (the heat soak's network, the takeoff
+    #: limit on its sensor's reading): the physics set's ``turnaround_heat_path``
+    heat_path: str = "lumped"
 
 
 @dataclass
@@ -84,6 +88,75 @@ def _check_inputs(x: Turnaround) -> None:
     check("pressure_altitude", x.pressure_altitude, "m", lo=q.to_si(q.lo), hi=q.to_si(q.hi), why=q.why)
     if x.cooling not in ("ground", "airborne"):
         raise ParameterError("cooling", x.cooling, "-", "ground or airborne")
+    if x.heat_path not in ("lumped", "network"):
+        raise ParameterError("heat_path", x.heat_path, "-", "lumped or network")
+
+
+class _Brake:
+    """The brake through the turnaround's sequence on the lumped stack (``x.heat_path`` "lumped"):
+    each stop the constant-deceleration solution (C11) with its cooling, each soak (C12) at the
+    command's coefficient; ``rows`` its history, ``sequence`` the events the heat network takes
+    (("stop", heat per brake [J]) and ("soak", duration [s], airborne)), ``stack`` its temperature [K]."""
+
+    def __init__(self, ac: AircraftParameters, x: Turnaround) -> None:
+        self.ac, self.x, self.t, self.stack = ac, x, 0.0, x.initial_temp
+        self.rows: list[dict] = []
+        self.sequence: list[tuple] = []
+
+    def record(self, event: str, dt: float = 0.0, temp: float | None = None) -> None:
+        self.rows.append({"time_s": self.t + dt, "event": event,
+                          "brake_temp_c": (self.stack if temp is None else temp) - ZERO_C})
+
+    def brake(self, event: str, mass: float, v0: float, decel: float, share: float = 1.0) -> float:
+        """One stop; its heat into all the brakes [J]."""
+        s = _stop(self.ac, self.x, mass, v0, decel, self.stack, share)
+        heat = s.brake_energy * share
+        self.sequence.append(("stop", heat / self.ac.airplane.braked_wheels))
+        self._stopped(event, s, heat)
+        self.t += s.stop_time
+        return heat
+
+    def _stopped(self, event: str, s: Any, heat: float) -> None:
+        for tt in np.linspace(0.0, s.stop_time, 25)[1:]:
+            self.record(event, tt, float(s.temperature(tt)))
+        self.stack = float(s.temperature(s.stop_time))
+
+    def cool(self, event: str, duration: float, h: float, airborne: bool = False) -> None:
+        self.sequence.append(("soak", duration, airborne))
+        times = np.linspace(0.0, duration, 30)[1:]
+        temps = cooling_curve_for(self.ac, h, self.x.wear, self.stack, self.x.ambient, times)
+        for tt, temp in zip(times, temps):
+            self.record(event, tt, float(temp))
+        self.stack = float(temps[-1])
+        self.t += duration
+
+
+class _NetworkBrake(_Brake):
+    """The brake on the heat network (``x.heat_path`` "network": stack, housing, wheel, fuse plug,
+    sensor; :mod:`brake_model.solvers.heat_soak`, the heat path the cooling schedule is made and
+    calibrated with): each stop's heat (C11's) into its stack, each soak integrated on the ground
+    in the airport's still air or gear down; ``state`` every node's temperature [K]."""
+
+    def __init__(self, ac: AircraftParameters, x: Turnaround) -> None:
+        super().__init__(ac, x)
+        self.state = np.full(5, x.initial_temp)
+
+    def _stopped(self, event: str, s: Any, heat: float) -> None:
+        from brake_model.solvers import heat_soak as hs
+        self.state = hs.stopped_state(self.ac, heat / self.ac.airplane.braked_wheels, self.state, self.x.wear)
+        self.stack = float(self.state[hs.S])
+        self.record(event, s.stop_time)
+
+    def cool(self, event: str, duration: float, h: float, airborne: bool = False) -> None:
+        self.sequence.append(("soak", duration, airborne))
+        if duration <= 0.0:
+            return
+        soak = _soak_through(self.ac, self.x, duration, airborne, self.state)
+        for tt, temp in zip(soak.time[1:], soak.temps[0, 1:]):
+            self.record(event, float(tt), float(temp))
+        self.state = soak.temps[:, -1].copy()
+        self.stack = float(self.state[0])
+        self.t += duration
 
 
 def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
@@ -91,82 +164,59 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     assert ac.heat_stack is not None
     _check_inputs(x)
     n = ac.airplane.braked_wheels
-    T = x.initial_temp
-    t = 0.0
-    rows: list[dict] = []
-    #: the sequence for the heat network (the fuse plugs): ("stop", heat per brake [J]) and
-    #: ("soak", duration [s], airborne)
-    sequence: list[tuple] = []
-
-    def record(event: str) -> None:
-        rows.append({"time_s": t, "event": event, "brake_temp_c": T - ZERO_C})
-
-    def brake(event: str, mass: float, v0: float, decel: float, share: float = 1.0) -> float:
-        nonlocal T, t
-        s = _stop(ac, x, mass, v0, decel, T, share)
-        for tt in np.linspace(0.0, s.stop_time, 25)[1:]:
-            T_now = float(s.temperature(tt))
-            rows.append({"time_s": t + tt, "event": event, "brake_temp_c": T_now - ZERO_C})
-        T = float(s.temperature(s.stop_time))
-        t += s.stop_time
-        sequence.append(("stop", s.brake_energy * share / n))
-        return s.brake_energy * share
-
-    def cool(event: str, duration: float, h: float, airborne: bool = False) -> None:
-        nonlocal T, t
-        sequence.append(("soak", duration, airborne))
-        times = np.linspace(0.0, duration, 30)[1:]
-        temps = cooling_curve_for(ac, h, x.wear, T, x.ambient, times)
-        rows.extend({"time_s": t + tt, "event": event, "brake_temp_c": TT - ZERO_C} for tt, TT in zip(times, temps))
-        T = float(temps[-1])
-        t += duration
-
-    record("start")
-    e_land = brake("landing", x.landing_mass, x.landing_speed, x.landing_decel, x.landing_brake_share)
-    peak_landing = T
+    b = _NetworkBrake(ac, x) if x.heat_path == "network" else _Brake(ac, x)
+    b.record("start")
+    e_land = b.brake("landing", x.landing_mass, x.landing_speed, x.landing_decel, x.landing_brake_share)
+    peak_landing = b.stack
     for i in range(x.taxi_stops_in):
-        cool("taxi-in", x.taxi_gap, x.h_ground)
-        brake(f"taxi-in stop {i + 1}", x.landing_mass, x.taxi_speed, x.taxi_decel)
-    T_after_in = T          # at the gate: where the cooling schedule starts
-    cool("turnaround" + (" (gear-down airborne cooling)" if x.cooling == "airborne" else ""), x.turnaround,
-         x.h_airborne if x.cooling == "airborne" else x.h_ground, x.cooling == "airborne")
-    t_turn_end = t
+        b.cool("taxi-in", x.taxi_gap, x.h_ground)
+        b.brake(f"taxi-in stop {i + 1}", x.landing_mass, x.taxi_speed, x.taxi_decel)
+    at_gate, gate = b.stack, len(b.sequence)    # where the cooling schedule starts; the turnaround's soak next
+    b.cool("turnaround" + (" (gear-down airborne cooling)" if x.cooling == "airborne" else ""), x.turnaround,
+           x.h_airborne if x.cooling == "airborne" else x.h_ground, x.cooling == "airborne")
+    t_turn_end = b.t
     for i in range(x.taxi_stops_out):
-        brake(f"taxi-out stop {i + 1}", x.takeoff_mass, x.taxi_speed, x.taxi_decel)
-        cool("taxi-out", x.taxi_gap, x.h_ground)
-    T_takeoff = T
+        b.brake(f"taxi-out stop {i + 1}", x.takeoff_mass, x.taxi_speed, x.taxi_decel)
+        b.cool("taxi-out", x.taxi_gap, x.h_ground)
+    T_takeoff, at_takeoff = b.stack, list(b.sequence)
     # available energy at the takeoff, Eq (24), and the V_MBE it allows
     too_hot = T_takeoff >= ac.max_heat_stack_temp
     budget = None if too_hot else energy_budget(ac, x.wear, T_takeoff)
     vmbe = None if too_hot or budget.abe <= 0 else float(vmbe_for(ac, x.takeoff_mass, brake_temp=T_takeoff,
                                                                   wear=x.wear).result.ground_speed)
-    wait = _ground_cooling_needed(ac, x, T_after_in)
-    at_takeoff = list(sequence)
-    e_rto = brake("RTO", x.takeoff_mass, x.v1, x.rto_decel, x.rto_brake_share)
-    plugs = _fuse_plugs(ac, x, e_land / n, e_rto / n, at_takeoff)      # (the stops' heat per brake)
-    return TurnaroundResult(pd.DataFrame(rows), {
-        "fit_for_takeoff": _fit_for_takeoff(plugs, T_takeoff <= x.takeoff_limit, vmbe is not None and x.v1 <= vmbe),
+    state = b.state if isinstance(b, _NetworkBrake) else _network_through(ac, x, at_takeoff)
+    if x.heat_path == "network":       # the limit as a crew reads it: the sensor
+        judged = float(state[I])
+        wait = _indicated_wait(ac, x, _network_through(ac, x, at_takeoff[:gate]), at_takeoff[gate + 1:])
+    else:
+        judged, wait = T_takeoff, _ground_cooling_needed(ac, x, at_gate)
+    e_rto = b.brake("RTO", x.takeoff_mass, x.v1, x.rto_decel, x.rto_brake_share)
+    plugs = _fuse_plugs(ac, x, e_land / n, e_rto / n, state)      # (the stops' heat per brake)
+    return TurnaroundResult(pd.DataFrame(b.rows), {
+        "fit_for_takeoff": _fit_for_takeoff(plugs, judged <= x.takeoff_limit, vmbe is not None and x.v1 <= vmbe),
         "landing_brake_energy_j": e_land / x.landing_heat_share, "landing_brake_heat_j": e_land,
         "peak_brake_temp_after_landing_c": peak_landing - ZERO_C,
         "brake_temp_at_takeoff_c": T_takeoff - ZERO_C, "available_energy_at_takeoff_j": None if budget is None else budget.abe,
         "vmbe_at_takeoff_gs_kt": None if vmbe is None else vmbe / KT,
         "rto_brakes_on_gs_kt": x.v1 / KT, "v1_within_vmbe": None if vmbe is None else x.v1 <= vmbe,
-        "takeoff_limit_c": x.takeoff_limit - ZERO_C, "below_limit_at_takeoff": T_takeoff <= x.takeoff_limit,
+        "takeoff_limit_c": x.takeoff_limit - ZERO_C,
+        "takeoff_limit_on": "indicated" if x.heat_path == "network" else "heat-stack",
+        "below_limit_at_takeoff": judged <= x.takeoff_limit,
         "ground_cooling_needed_min": None if wait is None else wait / 60.0, "turnaround_min": x.turnaround / 60.0,
         "rto_brake_energy_j": e_rto / x.rto_heat_share, "rto_brake_heat_j": e_rto,
-        "peak_brake_temp_after_rto_c": T - ZERO_C,
+        "peak_brake_temp_after_rto_c": b.stack - ZERO_C,
         **{f"{k}_{q}": getattr(x, f"{k}_{q.removesuffix('_mps2')}") for k in ("landing", "rto")
            for q in ("brake_share", "decel_mps2", "heat_share")},
         **plugs,
         "turnaround_end_s": t_turn_end,
-        "oxidation_margin_c": oxidation_margin(ac, max(peak_landing, T)),
+        "oxidation_margin_c": oxidation_margin(ac, max(peak_landing, b.stack)),
     })
 
 
 def _fit_for_takeoff(plugs: dict, below_limit: bool, within_vmbe: bool) -> bool | None:
-    """The verdict: the plugs whole after the landing, the stack at the limit or below, V1 within
-    the V_MBE that stack allows (plugs that melt after the RTO are that RTO's, not the dispatch's).
-    On the lumped stack's temperature, which runs above a sensor's reading: a conservative basis.
+    """The verdict: the plugs whole after the landing, the brake at the limit or below (on the
+    basis ``Turnaround.limit_on``: the lumped stack, or the sensor's reading), V1 within the V_MBE
+    the lumped stack allows (plugs that melt after the RTO are that RTO's, not the dispatch's).
     None where the file has no heat path for the plugs."""
     melted = plugs["fuse_plug_melts_after_landing"]
     return None if melted is None else (not melted and below_limit and within_vmbe)
@@ -251,29 +301,66 @@ def _ground_cooling_needed(ac: AircraftParameters, x: Turnaround, at_gate: float
     return float(brentq(excess, 0.0, longest, xtol=1.0))
 
 
-def _network_at_takeoff(ac: AircraftParameters, x: Turnaround, sequence: list[tuple]) -> np.ndarray:
-    """Every node's temperature [K] (stack, housing, wheel, fuse plug, sensor) at the takeoff: the
-    heat network taken through the turnaround's own sequence from ``x.initial_temp``, each stop's
-    heat into the stack, each soak on the ground in the airport's still air at the OAT or, for the
-    airborne cooling, gear down at the schedule grid's gear-down speed and altitude (the airport's
-    where that is higher), in the day's air there (the airport's deviation from ISA)."""
+#: the longest ground wait the cooling needed looks at [s]
+LONGEST_WAIT = 48 * 3600.0
+
+
+def _indicated_wait(ac: AircraftParameters, x: Turnaround, at_gate: np.ndarray, taxi_out: list[tuple]) -> float | None:
+    """The ground wait [s] at the gate (the heat network's state ``at_gate``) after which the
+    sensor reads at or below the takeoff limit at the takeoff, the taxi-out's ``taxi_out``
+    sequence after the wait, and does for every longer wait: the reading lags the stack and rises
+    for some minutes after a landing, so a short wait may read lower than a longer one. The last
+    wait on 120 steps (0 and 1 min to 48 h, evenly in the logarithm) whose reading is above the
+    limit, then the root after it by Brent's method to 1 s; 0 when no wait reads above, None when
+    the longest still does."""
+    from scipy.optimize import brentq
+
+    from brake_model.solvers import heat_soak as hs
+    net = hs.network(ac, x.wear)
+    waits = np.concatenate(([0.0], np.geomspace(60.0, LONGEST_WAIT, 119)))
+    gate_soak = hs.soak(net, 0.0, 0.0, [hs.ground_phase(LONGEST_WAIT, x.ambient, x.pressure_altitude)], state=at_gate)
+
+    def excess(wait: float) -> float:
+        state = np.array([np.interp(wait, gate_soak.time, node) for node in gate_soak.temps])
+        return float(_network_through(ac, x, taxi_out, state)[I]) - x.takeoff_limit
+    over = [k for k, w in enumerate(waits) if excess(w) > 0.0]
+    if not over:
+        return 0.0
+    k = over[-1]
+    if k == len(waits) - 1:
+        return None
+    return float(brentq(excess, waits[k], waits[k + 1], xtol=1.0))
+
+
+def _network_through(ac: AircraftParameters, x: Turnaround, sequence: list[tuple],
+                     state: np.ndarray | None = None) -> np.ndarray:
+    """Every node's temperature [K] (stack, housing, wheel, fuse plug, sensor) at the end of
+    ``sequence`` (the whole of it: at the takeoff): the heat network taken through the turnaround's
+    own sequence from ``x.initial_temp`` (or from every node's ``state``), each stop's heat into
+    the stack, each soak as :func:`_soak_through` has it."""
+    from brake_model.solvers import heat_soak as hs
+    state = np.full(5, x.initial_temp) if state is None else np.array(state, dtype=float)
+    for step in sequence:
+        if step[0] == "stop":
+            state = hs.stopped_state(ac, step[1], state, x.wear)
+        elif step[1] > 0.0:
+            state = _soak_through(ac, x, step[1], step[2], state).temps[:, -1].copy()
+    return state
+
+
+def _soak_through(ac: AircraftParameters, x: Turnaround, duration: float, airborne: bool, state: np.ndarray) -> Any:
+    """The heat network's soak of ``duration`` [s] from ``state``: on the ground in the airport's
+    still air at the OAT or, for the airborne cooling, gear down at the schedule grid's gear-down
+    speed and altitude (the airport's where that is higher), in the day's air there (the airport's
+    deviation from ISA)."""
     from brake_model.apps.schedule import gear_down_phase
     from brake_model.solvers import heat_soak as hs
     from brake_model.laws import atmosphere
     net = hs.network(ac, x.wear)
-    state = np.full(5, x.initial_temp)
     day = x.ambient - float(atmosphere.isa_temperature(x.pressure_altitude))   # the day's ISA deviation aloft too
-    for step in sequence:
-        if step[0] == "stop":
-            state = hs.stopped_state(ac, step[1], state, x.wear)
-            continue
-        duration, airborne = step[1], step[2]
-        if duration <= 0.0:
-            continue
-        phase = (gear_down_phase(net, _gear_down_grid(x), duration, day) if airborne
-                 else hs.ground_phase(duration, x.ambient, x.pressure_altitude))
-        state = hs.soak(net, 0.0, 0.0, [phase], state=state).temps[:, -1].copy()
-    return state
+    phase = (gear_down_phase(net, _gear_down_grid(x), duration, day) if airborne
+             else hs.ground_phase(duration, x.ambient, x.pressure_altitude))
+    return hs.soak(net, 0.0, 0.0, [phase], state=state)
 
 
 def _gear_down_grid(x: Turnaround) -> Any:
@@ -286,12 +373,14 @@ def _gear_down_grid(x: Turnaround) -> Any:
     return dataclasses.replace(g, gear_down_pressure_altitude=max(g.gear_down_pressure_altitude, x.pressure_altitude))
 
 
-def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: float, sequence: list[tuple]) -> dict:
+def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: float, state: np.ndarray) -> dict:
     # e_land, e_rto: the heat per brake; each stop's energy (and the plugs' margin) on the
     # certification basis is that heat over the stop's heat share
     """The fuse plugs: the ground soak after the landing (the brake at ``x.initial_temp`` before it)
-    and after the RTO (energies per brake [J]), the RTO's brake as the heat network has it at the
-    takeoff (:func:`_network_at_takeoff`: its wheel lags the stack by many minutes). The network's
+    and after the RTO (energies per brake [J]; the certification basis also in million ft-lb, the
+    cooling schedule's unit), the RTO's brake as the heat network has it at the takeoff (``state``,
+    :func:`_network_through`: its wheel lags the stack by many minutes; its sensor's reading there,
+    what a crew reads against a takeoff limit given as a reading). The network's
     stack may differ from this command's lumped stack (the paper's C11-C12, for the available
     energy and V_MBE): its heat also goes into the housing and the wheel, and leaves through them."""
     from brake_model.params.tracking import ignoring
@@ -300,16 +389,18 @@ def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: flo
     with ignoring(*(("wheel_thermal", f"btms_scale_{k}") for k in ("low", "high", "max"))):
         land = after_stop(ac, e_land, x.initial_temp, x.ambient, x.pressure_altitude, wear=x.wear,
                           heat_share=x.landing_heat_share)
-        state = _network_at_takeoff(ac, x, sequence)
         rto = after_stop(ac, e_rto, float(state[hs.S]), x.ambient, x.pressure_altitude, wear=x.wear, state=state,
                          heat_share=x.rto_heat_share)
     return {"fuse_plug_peak_after_landing_c": land["fuse_plug_peak_c"],
             "fuse_plug_melts_after_landing": land["fuse_plug_melts"],
             "indicated_peak_after_landing_c": land["indicated_peak_c"],
             "landing_brake_energy_per_brake_j": e_land / x.landing_heat_share, "landing_brake_heat_per_brake_j": e_land,
+            "landing_brake_energy_per_brake_mftlb": e_land / x.landing_heat_share / MFTLB,
             "wheel_temp_at_takeoff_c": float(state[hs.W]) - ZERO_C,
             "fuse_plug_temp_at_takeoff_c": float(state[hs.P]) - ZERO_C,
+            "indicated_temp_at_takeoff_c": float(state[hs.I]) - ZERO_C,
             "rto_brake_energy_per_brake_j": e_rto / x.rto_heat_share, "rto_brake_heat_per_brake_j": e_rto,
+            "rto_brake_energy_per_brake_mftlb": e_rto / x.rto_heat_share / MFTLB,
             "fuse_plug_peak_after_rto_c": rto["fuse_plug_peak_c"],
             "fuse_plug_peak_after_rto_min": rto["fuse_plug_peak_min"],
             "fuse_plug_melts_after_rto": rto["fuse_plug_melts"],

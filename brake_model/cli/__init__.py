@@ -25,6 +25,14 @@ _IDENT = re.compile(r"\b[a-z][a-z0-9]*(?:_[a-z0-9]+)+\b")
 _KEYWORD_VALUE = re.compile(r"\b([a-z][a-z0-9_]*)='([^']*)'")
 
 
+def flag_words(text: str, args: argparse.Namespace) -> str:
+    """``text`` with the command's keywords it names as their flags (``brakes_on_gs_kt`` as
+    ``--brakes-on-gs-kt``, ``model='dynamic'`` as ``--model dynamic``); other words kept."""
+    dests = set(vars(args))
+    text = _KEYWORD_VALUE.sub(lambda m: f"{flag_name(m[1])} {m[2]}" if m[1] in dests else m[0], text)
+    return _IDENT.sub(lambda m: flag_name(m[0]) if m[0] in dests else m[0], text)
+
+
 def in_flag_words(exc: ParameterError, args: argparse.Namespace) -> ParameterError:
     """The API's refusal in the command line's words: the keyword it names, and those its text
     names, as the flags (``mass_kg`` as ``--mass-kg``, ``model='dynamic'`` as ``--model dynamic``);
@@ -34,8 +42,7 @@ def in_flag_words(exc: ParameterError, args: argparse.Namespace) -> ParameterErr
         return exc
 
     def words(text: str) -> str:
-        text = _KEYWORD_VALUE.sub(lambda m: f"{flag_name(m[1])} {m[2]}" if m[1] in dests else m[0], text)
-        return _IDENT.sub(lambda m: flag_name(m[0]) if m[0] in dests else m[0], text)
+        return flag_words(text, args)
     out = exc.renamed(flag_name(exc.name))
     typed = getattr(args, exc.name)
     if isinstance(typed, bool):
@@ -105,7 +112,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"brake-model {args.command}: {exc}", file=sys.stderr)
             return 130
         remove_created_folders()            # a refusal leaves no empty output folder behind
-        print(f"brake-model {args.command}: error: {exc}", file=sys.stderr)
+        # a refusal that is not of one input (the airplane would fly) may still name a keyword
+        text = str(exc) if isinstance(exc, ParameterError) else flag_words(str(exc), args)
+        print(f"brake-model {args.command}: error: {text}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"brake-model {args.command}: interrupted", file=sys.stderr)

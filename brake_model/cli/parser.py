@@ -247,6 +247,9 @@ def _cooling_schedule(sub: Any) -> None:
                      help="a TOML file of some of the schedule grid's keys, which replace the shipped grid's (oat_c, "
                           "pressure_altitude_ft, brakes_on_kias, mass_points, cooling_energy_mftlb, ...: the guide "
                           "lists them); default the shipped grid (the QRH's layout)")
+    c.q("wear", help="the brakes' wear fraction the schedule is made for (0 new, 1 fully worn): the stops, the cooling "
+        "minutes, the no-special-procedure limit and the melt zone take that heat sink (the best-estimate caution "
+        "zone is always the fully worn one's)")
     c.physics(_BEST_WHY)
 
 

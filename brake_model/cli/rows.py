@@ -106,17 +106,22 @@ def landing(s: dict[str, Any]) -> list[Row]:
 
 def turnaround(s: dict[str, Any]) -> list[Row]:
     limit = s["takeoff_limit_c"]
+    on = "the sensor's reading" if s.get("takeoff_limit_on") == "indicated" else "the heat stack"
     return [("fit_for_takeoff", "fit for the takeoff (plugs, limit, V_MBE)", "", "s"),
             ("fuse_plug_melts_after_landing", "fuse plug melts after the landing", "", "s"),
             ("peak_brake_temp_after_landing_c", "peak after the landing", "C", ".1f"),
             ("brake_temp_at_takeoff_c", "heat stack at the takeoff", "C", ".1f"),
-            ("below_limit_at_takeoff", f"below {limit:g} C at the takeoff", "", "s"),
-            ("ground_cooling_needed_min", f"ground cooling needed to be at {limit:g} C at the takeoff"
+            ("indicated_temp_at_takeoff_c", "temperature sensor's reading at the takeoff", "C", ".1f"),
+            ("below_limit_at_takeoff", f"{on} at or below {limit:g} C at the takeoff", "", "s"),
+            ("ground_cooling_needed_min", f"ground cooling needed for {on} to be at {limit:g} C at the takeoff"
              + (" (none: the taxi-out alone heats them above it)" if s.get("ground_cooling_needed_min", 0) is None
                 else ""), "min", ".1f"),
             ("available_energy_at_takeoff_j", "available brake energy at the takeoff, all brakes (Eq 24)", "J", ".4e"),
             ("vmbe_at_takeoff_gs_kt", "V_MBE at the takeoff (ground speed)", "kt", ".1f"),
             ("v1_within_vmbe", "V1 within V_MBE", "", "s"),
+            ("landing_brake_energy_per_brake_mftlb", "landing's brake energy per brake (certification basis)",
+             "Mft-lb", ".2f"),
+            ("rto_brake_energy_per_brake_mftlb", "RTO's brake energy per brake (certification basis)", "Mft-lb", ".2f"),
             ("peak_brake_temp_after_rto_c", "peak after an RTO at V1", "C", ".1f"),
             ("fuse_plug_peak_after_landing_c", "fuse-plug peak after the landing", "C", ".1f"),
             ("fuse_plug_peak_after_rto_c", "fuse-plug peak after the RTO", "C", ".1f"),

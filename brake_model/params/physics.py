@@ -61,6 +61,13 @@ class PhysicsSet:
         of its kinetic energy, the RTO's all of it: the paper's analytic model) or "point-mass" (each
         share and mean deceleration those of the point-mass model's max-manual stop without reverse
         at the same mass, speed and airport: the airplane's drag, rolling, idle thrust and tire slip)
+    turnaround_heat_path : the brake's temperatures through ``brake-model turnaround``: "lumped"
+        (the paper's lumped stack, C11-C12, at the command's cooling coefficients; the takeoff
+        limit judged on it) or "network" (the heat soak's network of stack, housing, wheel, fuse
+        plug and sensor, the heat path the best-estimate cooling schedule is calibrated with; the
+        takeoff limit judged on the sensor's reading, as the A320 FCTM's limits are readings, and
+        the available energy and V_MBE at the network's stack: after a short turnaround it is far
+        hotter than the lumped stack, which cools by the paper's constant coefficient)
     """
 
     name: str
@@ -73,16 +80,17 @@ class PhysicsSet:
     lift_off: str
     adjusted_landings: str
     turnaround_stops: str
+    turnaround_heat_path: str
     requires: tuple[str, ...] = ()
 
 
 PAPER = PhysicsSet("paper", steel_specific_heat="constant", engines="paper", host_engines="host",
                    host_rolling="host", host_spoilers="ground", cooling_criterion="mbe-reference", lift_off="rolls",
-                   adjusted_landings="brakes-on-grid", turnaround_stops="constant-decel")
+                   adjusted_landings="brakes-on-grid", turnaround_stops="constant-decel", turnaround_heat_path="lumped")
 BEST_ESTIMATE = PhysicsSet(
     "best-estimate", steel_specific_heat="temperature", engines="engine-laws", host_engines="laws",
     host_rolling="file", host_spoilers="every-panel", cooling_criterion="no-special-procedure-heat", lift_off="refused",
-    adjusted_landings="normal-touchdown", turnaround_stops="point-mass",
+    adjusted_landings="normal-touchdown", turnaround_stops="point-mass", turnaround_heat_path="network",
     requires=("engines.bypass_ratio", "engines.flat_rated_to_isa_plus_c", "engines.idle_thrust_table_mach",
               "engines.idle_thrust_table_fraction",
               "wheel_thermal.dispatch_limit_c"))
