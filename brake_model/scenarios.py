@@ -162,6 +162,14 @@ class ScheduleGrid:
     wear: float = 0.0
 
 
+def _numbers(v: Any) -> bool:
+    """Whether ``v`` is a finite number or a non-empty list of them (a grid's value, before its
+    ranges: brake_model.apps.schedule_grid checks those of a change)."""
+    import math
+    items = v if isinstance(v, list) and v else [v]
+    return all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in items)
+
+
 #: the keys of a [schedule.NAME] table (brake_model.apps.schedule_grid checks a change of each)
 SCHEDULE_KEYS = ("oat_c", "pressure_altitude_ft", "brakes_on_kias", "lowest_mass_fraction", "mass_points",
                  "reference_energy_mftlb", "cooling_energy_mftlb", "ground_oat_c", "worst_oat_c", "gear_down_kias",
@@ -178,6 +186,10 @@ def schedule_grid(name: str = "cooling", changes: dict[str, Any] | None = None, 
     ``origin`` (where they come from) added to its description."""
     from brake_model.units import FT
     t = dict(_table("schedule", name, SCHEDULE_KEYS, SCHEDULE_OPTIONAL))
+    for key, v in t.items():
+        if key != "description" and not _numbers(v):
+            raise DataFileError(f"{scenarios_dir() / 'paper.toml'}: [schedule.{name}] {key} = {v!r} is not a number "
+                                "or a list of numbers")
     if t["worst_oat_c"] < t["ground_oat_c"]:     # the folder's own table (grid_from checks the changes)
         raise DataFileError(f"{scenarios_dir() / 'paper.toml'}: [schedule.{name}] worst_oat_c = {t['worst_oat_c']:g} C "
                             f"is below ground_oat_c = {t['ground_oat_c']:g} C: the caution zone's hottest day is no "

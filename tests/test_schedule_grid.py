@@ -190,3 +190,14 @@ def test_a_scenario_folder_whose_hottest_day_is_colder_is_refused_in_one_line(tm
                        capture_output=True, text=True, env=env)
     assert p.returncode == 2 and p.stderr.count("\n") == 1
     assert "worst_oat_c = 10 C is below ground_oat_c = 15 C" in p.stderr and "paper.toml" in p.stderr
+
+
+def test_a_scenario_folder_s_grid_value_of_the_wrong_kind_is_refused_in_one_line(tmp_path):
+    """A value of the wrong kind in a scenario folder's grid is refused in one line naming the
+    file, the table and the key, not a traceback."""
+    from helpers import coarse_scenarios
+    env = coarse_scenarios(tmp_path / "sc", worst_oat_c='"hot"')
+    p = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-800", "--json"],
+                       capture_output=True, text=True, env=env)
+    assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
+    assert "[schedule.cooling] worst_oat_c = 'hot' is not a number" in p.stderr and "paper.toml" in p.stderr

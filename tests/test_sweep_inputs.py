@@ -292,3 +292,44 @@ def test_a_config_dict_is_its_file(tmp_path):
         load_config({**as_dict, "grid": {1: [2]}})
     assert "\n" not in str(e.value)
     assert load_config({**as_dict, "sweep": {"model": "point-mass-rto", "aircraft": "B737-800"}}).name == "config"
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"sweep": None}, r"config: sweep = None must be a table"),
+    ({"sweep": {"model": "point-mass-rto", "aircraft": "B737-800", "outputs": []}},
+     r"sweep.outputs = \[\] must be a non-empty list"),
+    ({"random": {"count": 3}}, r"random.count = 3 draws nothing without random.ranges"),
+    ({"grid": {"v1_kcas": [120, 120]}}, r"grid.v1_kcas gives 120.0 twice"),
+    ({"grid": {"v1_kcas": 120}}, r"grid.v1_kcas = 120 must be a non-empty list"),
+    ({"grid": {"v1_kcas": [[110, 120]]}}, r"grid.v1_kcas = \[\[110, 120\]\] must be a list of values"),
+])
+def test_a_config_that_would_run_nothing_or_twice_is_refused_in_one_line(change, message):
+    """Configs that would make an empty dataset or the same case more than once are refused, each
+    in one line naming the key and the value."""
+    base = {"sweep": {"model": "point-mass-rto", "aircraft": "B737-800"}, "grid": {"v1_kcas": [120, 150]},
+            "fixed": {"mass_kg": 60000}}
+    with pytest.raises(DataFileError, match=message) as e:
+        load_config({**base, **change})
+    assert "\n" not in str(e.value)
+
+
+def test_a_sweep_records_its_dict_config_as_plain_values(tmp_path):
+    """The summary's inputs hold a dict config as plain lists and numbers (a range, a pandas Series
+    and a numpy array as lists): JSON of the config, not its repr; anything else is refused."""
+    import json
+
+    import numpy as np
+    import pandas as pd
+
+    import brake_model as bm
+    cfg = {"sweep": {"model": "point-mass-rto", "aircraft": "B737-800"},
+           "grid": {"v1_kcas": range(120, 160, 20), "slope_pct": pd.Series([0.0, 1.0]),
+                    "wind_kt": np.array([0.0])}, "fixed": {"mass_kg": np.int64(60000)}}
+    s = bm.sweep(cfg, out=tmp_path / "out", limit=0).summary
+    assert s["cases"] == 4
+    assert s["inputs"]["config"]["grid"] == {"v1_kcas": [120, 140], "slope_pct": [0.0, 1.0], "wind_kt": [0.0]}
+    json.dumps(s["inputs"])
+    for bad in (None, [cfg], 3):
+        with pytest.raises(ParameterError, match=r"config = \(a (NoneType|list|int)\): expected a .toml file.s path or a "
+                                                 "dict of its tables$"):
+            bm.sweep(bad, out=tmp_path / "out")

@@ -243,26 +243,87 @@ def test_the_best_estimate_turnaround_follows_the_heat_network():
 
 
 def test_the_ground_cooling_needed_brings_the_reading_to_the_limit():
-    """The wait the best-estimate turnaround asks for is the one after which the sensor reads the
-    limit at the takeoff: a turnaround of that length reads it (to the soak's step), a longer one
-    below it, a shorter one above."""
+    """The wait the best-estimate turnaround asks for is the one after which the sensor's reading
+    from the takeoff on (its peak to come, the taxi-out's heat in it) is the limit: a turnaround of
+    that length is judged at it (to the soak's step), a longer one below it, a shorter one above."""
     limit = 200.0
     need = _network_turnaround(takeoff_limit_c=limit).summary["ground_cooling_needed_min"]
     assert need is not None and need > 30.0
     at = _network_turnaround(takeoff_limit_c=limit, turnaround_min=need).summary
-    assert at["indicated_temp_at_takeoff_c"] == pytest.approx(limit, abs=0.5)
+    assert at["judged_temp_at_takeoff_c"] == pytest.approx(limit, abs=0.5)
+    assert at["indicated_temp_at_takeoff_c"] <= at["judged_temp_at_takeoff_c"]
     assert _network_turnaround(takeoff_limit_c=limit, turnaround_min=need + 10).summary["below_limit_at_takeoff"]
     assert not _network_turnaround(takeoff_limit_c=limit, turnaround_min=need - 10).summary["below_limit_at_takeoff"]
 
 
 def test_a_reading_that_still_rises_is_waited_out():
     """The sensor lags the stack: right after a heavy landing it reads below a limit it passes a few
-    minutes later. The wait asked for is after the reading's peak, not the first moment it reads
-    below the limit: no turnaround shorter than the wait is fit on the reading."""
-    kw = dict(taxi_stops_in=0, taxi_stops_out=0, takeoff_limit_c=150.0)
+    minutes later. The limit judges the reading's peak to come, and the wait asked for is after it:
+    no turnaround shorter than the wait is below the limit or fit, whatever the reading at the
+    takeoff; one as long is."""
+    kw = dict(taxi_stops_in=0, taxi_stops_out=0, takeoff_limit_c=150.0, brakes_on_gs_kt=120.0)
     s = _network_turnaround(turnaround_min=0.0, **kw).summary
-    assert s["below_limit_at_takeoff"] and s["indicated_temp_at_takeoff_c"] < 150.0      # not yet warm
+    assert s["indicated_temp_at_takeoff_c"] < 150.0 < s["judged_temp_at_takeoff_c"]      # not yet warm
+    assert not s["below_limit_at_takeoff"] and not s["fit_for_takeoff"] and s["v1_within_vmbe"]
     need = s["ground_cooling_needed_min"]
     assert need > 20.0
     for m in (5.0, 15.0, need - 5.0):
-        assert not _network_turnaround(turnaround_min=m, **kw).summary["below_limit_at_takeoff"], m
+        r = _network_turnaround(turnaround_min=m, **kw).summary
+        assert not r["below_limit_at_takeoff"] and not r["fit_for_takeoff"], m
+    assert _network_turnaround(turnaround_min=need + 0.1, **kw).summary["fit_for_takeoff"]
+
+
+def test_the_plugs_after_the_landing_take_the_taxi_in_stops():
+    """The fuse plugs' check after the landing soaks the brake as it is at the gate, its taxi-in
+    stops' heat in it: its peak is never below what the plug reaches in the turnaround's own
+    history (the network's, every node in it) until the taxi-out; the default limit is the file's dispatch
+    limit where the set has one (the B737-800's 192.1 C reading), else the A320 FCTM's 150 C."""
+    r = _network_turnaround(turnaround_min=20.0)
+    s, h = r.summary, r.history
+    assert {"housing_temp_c", "wheel_temp_c", "fuse_plug_temp_c", "indicated_temp_c"} <= set(h.columns)
+    to_the_taxi_out = h[h.time_s <= s["turnaround_end_s"]]        # (the taxi-out's stops add their own heat)
+    assert s["fuse_plug_peak_after_landing_c"] >= to_the_taxi_out["fuse_plug_temp_c"].max() - 1e-6
+    assert to_the_taxi_out["fuse_plug_temp_c"].max() > h[h.event == "landing"].fuse_plug_temp_c.iloc[0] + 20.0
+    assert s["indicated_temp_at_takeoff_c"] == pytest.approx(h[h.event == "taxi-out"].indicated_temp_c.iloc[-1],
+                                                             rel=1e-12)
+    assert s["takeoff_limit_c"] == pytest.approx(192.1, abs=1e-9)
+    assert _network_turnaround(physics="paper").summary["takeoff_limit_c"] == 150.0
+
+
+def test_a_turnaround_draws_its_history(tmp_path):
+    """r.plot() draws the temperatures through the sequence: the stack's line holds the history's
+    values, the network's nodes beside it, the takeoff limit on what it judges."""
+    r = _network_turnaround()
+    fig = r.plot(tmp_path / "t.png")
+    ax = fig.axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    assert {"heat stack", "indicated", "fuse plug", "takeoff limit on the reading"} <= set(lines)
+    assert list(lines["heat stack"].get_ydata()) == list(r.history["brake_temp_c"])
+    assert (tmp_path / "t.png").stat().st_size > 10_000
+
+
+def test_worn_brakes_run_the_network_turnaround_hotter():
+    """Fully worn heat sinks take the same landing's heat hotter (less mass): a higher stack after
+    the landing and at the takeoff, and less available energy there, so a lower V_MBE."""
+    new, worn = (_network_turnaround(wear=w).summary for w in (0.0, 1.0))
+    assert worn["peak_brake_temp_after_landing_c"] > new["peak_brake_temp_after_landing_c"] + 50.0
+    assert worn["brake_temp_at_takeoff_c"] > new["brake_temp_at_takeoff_c"]
+    assert worn["available_energy_at_takeoff_j"] < new["available_energy_at_takeoff_j"]
+    assert worn["vmbe_at_takeoff_gs_kt"] < new["vmbe_at_takeoff_gs_kt"]
+
+
+def test_the_wait_until_fit_makes_the_turnaround_fit():
+    """The ground wait until fit is the longer of the limit's and V_MBE's: worn brakes and a fast V1
+    need V_MBE's, longer than the limit's; a turnaround of that length is fit (the plugs whole, the
+    reading below its limit, V1 within V_MBE), a minute shorter is not, in either physics set."""
+    kw = dict(landing_mass_kg=62_000.0, takeoff_mass_kg=70_000.0, brakes_on_gs_kt=152.0, taxi_stops_in=0,
+              taxi_stops_out=0, wear=1.0)
+    for physics in ("best-estimate", "paper"):
+        s = _network_turnaround(turnaround_min=35.0, physics=physics, **kw).summary
+        fit = s["ground_cooling_until_fit_min"]
+        assert fit >= s["ground_cooling_needed_min"]
+        if physics == "best-estimate":
+            assert fit > s["ground_cooling_needed_min"] + 5.0          # V_MBE's wait, the longer
+        assert _network_turnaround(turnaround_min=fit + 0.1, physics=physics, **kw).summary["fit_for_takeoff"]
+        late = _network_turnaround(turnaround_min=fit - 1.0, physics=physics, **kw).summary
+        assert not late["fit_for_takeoff"]

@@ -91,12 +91,27 @@ def test_the_paper_set_s_caution_zone_takes_the_schedule_s_wear():
 def test_the_wear_is_recorded(schedules, tmp_path):
     r = schedules[0.5]
     assert r.summary["conditions"]["wear"] == 0.5 and r.summary["inputs"]["wear"] == 0.5
-    assert "brakes 50% worn" in r.title and "worn" not in schedules[0.0].title
+    assert "brakes 50 % worn" in r.title and "new brakes" in schedules[0.0].title
     r.write(tmp_path)
     for name in ("reference_energy", "cooling"):
         df = pd.read_csv(tmp_path / f"{name}.csv")
         assert list(df.columns[:5]) == ["aircraft", "physics", "model", "wear", "brake_model_version"]
         assert (df["wear"] == 0.5).all()
+    assert all(df.attrs["wear"] == 0.5 for df in r.tables().values())
+    assert "brakes 50 % worn" in (tmp_path / "cooling_schedule.html").read_text()
+
+
+def test_a_worn_schedule_goes_to_a_folder_of_its_own(tmp_path):
+    """Without --out a worn brakes' schedule is written beside the new brakes', not over it."""
+    grid = tmp_path / "grid.toml"
+    grid.write_text("".join(f"{k} = {v!r}\n" for k, v in GRID.items()))
+    for wear in ("0", "1"):
+        p = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-800",
+                            "--grid", str(grid), "--wear", wear], capture_output=True, text=True, cwd=tmp_path)
+        assert p.returncode == 0, p.stderr
+    new = pd.read_csv(tmp_path / "out/cooling-schedule/B737-800/cooling.csv")
+    worn = pd.read_csv(tmp_path / "out/cooling-schedule/B737-800-wear-1/cooling.csv")
+    assert (new["wear"] == 0).all() and (worn["wear"] == 1).all()
 
 
 @pytest.mark.parametrize("wear", [-0.1, 1.5, float("nan"), "half"])
@@ -110,3 +125,13 @@ def test_the_command_line_refuses_a_wear_in_one_line():
     p = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-800",
                         "--wear", "1.2"], capture_output=True, text=True)
     assert p.returncode == 2 and p.stderr.count("\n") == 1 and "--wear" in p.stderr and "[0, 1]" in p.stderr
+
+
+def test_the_worker_processes_make_the_worn_stops(schedules):
+    """On two local Dask workers the worn schedule's stops are the worn brakes' (the workers load
+    the parameter set themselves; the wear travels with each stop): the same tables as in one
+    process."""
+    r = bm.cooling_schedule("B737-800", grid=dict(GRID), adjusted=False, wear=1.0, workers=2).summary
+    one = schedules[1.0].summary
+    assert r["reference_energy"]["energy_mftlb"] == one["reference_energy"]["energy_mftlb"]
+    assert r["fuse_plug_melt_from_mftlb"] == one["fuse_plug_melt_from_mftlb"]

@@ -41,10 +41,20 @@ def soak_after(ac: Any, summary: dict[str, Any], start_temp: float, oat: float |
 
 
 def _plain(value: Any) -> Any:
-    """An input as the summary records it: numbers, text and switches as given; a parameter set
-    by its label; a path as text; a function (a hook, a progress callback) not at all."""
+    """An input as the summary records it: numbers, text and switches as given; a dict or a list
+    (a sweep config, a grid) as plain JSON of them (numpy's arrays as lists, its numbers as
+    Python's); a parameter set by its label; a path as text; a function (a hook, a progress
+    callback) not at all."""
     if value is None or isinstance(value, (bool, int, float, str)):
         return value
+    if hasattr(value, "tolist") and type(value).__module__ == "numpy":
+        return _plain(value.tolist())
+    if isinstance(value, range) or hasattr(value, "to_list"):      # (a pandas Series)
+        return _plain(list(value))
+    if isinstance(value, dict):
+        return {str(k): v for k, v in ((k, _plain(x)) for k, x in value.items()) if v is not _SKIP}
+    if isinstance(value, (list, tuple)):
+        return [v for v in (_plain(x) for x in value) if v is not _SKIP]
     label = getattr(value, "label", None)
     if isinstance(label, str):
         return label

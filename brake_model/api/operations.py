@@ -20,15 +20,20 @@ if TYPE_CHECKING:
 def turnaround(aircraft: str | AircraftParameters, *, landing_mass_kg: float, takeoff_mass_kg: float,
                brakes_on_gs_kt: float, touchdown_kias: float = 135.0, taxi_stops_in: int = 3, taxi_stops_out: int = 3,
                turnaround_min: float = 45.0, turnaround_cooling: str = "ground", oat_c: float | None = None,
-               brake_temp_c: float = 65.0, takeoff_limit_c: float = 150.0, wear: float = 0.0,
+               brake_temp_c: float = 65.0, takeoff_limit_c: float | None = None, wear: float = 0.0,
                pressure_altitude_ft: float = 0.0, physics: str = "best-estimate") -> Result:
     """The heat stack through a landing at ``touchdown_kias`` (at the airport's
     ``pressure_altitude_ft`` and the OAT: its ground speed at brakes on), taxi-in with its stops, the turnaround (``turnaround_cooling`` "ground",
-    or "gear-down" in the air), taxi-out with its stops, and an RTO from ``brakes_on_gs_kt``, by the
-    paper's lumped stack (C11, C12): the temperature at the takeoff against ``takeoff_limit_c``,
-    the available energy and V_MBE then (Eq 24), and the fuse plug after the RTO (its heat soak,
-    and the landing's, on the ground at the airport). ``oat_c`` None: ISA at the airport. ``brake_temp_c`` is the stack before the landing (65 C: a warm brake
-    after the taxi-out and the cruise). Summary: the keys of ``brake-model turnaround --json``."""
+    or "gear-down" in the air), taxi-out with its stops, and an RTO from ``brakes_on_gs_kt``, on the
+    physics set's heat path (``turnaround_heat_path``: the paper set's lumped stack, C11-C12, the
+    best-estimate set's heat network): the brake at the takeoff against ``takeoff_limit_c`` (the
+    lumped stack, or the sensor's reading and its peak to come; None: the file's dispatch limit
+    where the set has one, a reading, else the A320 FCTM's 150 C), the available energy and V_MBE
+    then (Eq 24), and the fuse plugs after the landing and its taxi-in and after the RTO (their
+    heat soaks on the ground at the airport). ``oat_c`` None: ISA at the airport. ``brake_temp_c``
+    is the stack before the landing (65 C: a warm brake after the taxi-out and the cruise). The
+    history (always kept) has the stack and, on the heat network, every node. Summary: the keys of
+    ``brake-model turnaround --json``."""
     from brake_model.apps.turnaround import Turnaround, point_mass_stops, run_turnaround
     from brake_model.laws import atmosphere
 
@@ -41,10 +46,10 @@ def turnaround(aircraft: str | AircraftParameters, *, landing_mass_kg: float, ta
         inp.check_brakes_on_temp(ac, temp)
         alt = inp.si("pressure_altitude_ft", pressure_altitude_ft)
         oat = inp.si("oat_c", oat_c) if oat_c is not None else float(atmosphere.isa_temperature(alt))
-        limit = inp.si("takeoff_limit_c", takeoff_limit_c)
+        limit = _takeoff_limit(ac) if takeoff_limit_c is None else inp.si("takeoff_limit_c", takeoff_limit_c)
         if limit <= oat:
-            raise ParameterError("takeoff_limit_c", takeoff_limit_c, "C", f"> oat_c = {oat - ZERO_C:g}",
-                                 "the stack never cools below the air")
+            raise ParameterError("takeoff_limit_c", round(limit - ZERO_C, 6), "C", f"> oat_c = {oat - ZERO_C:g}",
+                                 "the brake never cools below the air")
         cooling = inp.choice("turnaround_cooling", turnaround_cooling, ("ground", "gear-down"))
         touchdown_gs = float(atmosphere.cas_to_tas(inp.si("touchdown_kias", touchdown_kias), alt, oat))
         x = Turnaround(landing_mass=masses["landing_mass_kg"], landing_speed=touchdown_gs,
@@ -59,9 +64,21 @@ def turnaround(aircraft: str | AircraftParameters, *, landing_mass_kg: float, ta
             x = point_mass_stops(ac, x)
         res = run_turnaround(ac, x)
         summary = {"aircraft": ac.label, "physics": ac.physics.name, **res.summary}
+        from brake_model.apps.plots import turnaround_figure
         return Result("turnaround", summary, f"Brake thermal history: landing, taxi, turnaround, taxi, RTO; "
-                      f"{ac.display_name}", res.history)
+                      f"{ac.display_name}", res.history, plotter=turnaround_figure)
     return tracked(run)
+
+
+#: the takeoff limit where the parameter set gives no dispatch limit: the A320 FCTM's reading [K]
+FCTM_TAKEOFF_LIMIT = 150.0 + ZERO_C
+
+
+def _takeoff_limit(ac: AircraftParameters) -> float:
+    """The turnaround's default takeoff limit [K]: the set's dispatch limit (a reading: the 737NG
+    display's warm-brake threshold on the B737-800), else the A320 FCTM's 150 C."""
+    wt = ac.wheel_thermal
+    return wt.dispatch_limit if wt is not None and wt.dispatch_limit is not None else FCTM_TAKEOFF_LIMIT
 
 
 class ScheduleResult(Result):
@@ -147,6 +164,6 @@ def cooling_schedule(aircraft: str | AircraftParameters, *, model: str = "point-
         g = dataclasses.replace(grid_from(grid), wear=inp.si("wear", wear))
         sched = build_schedule(ac, m, grid=g, progress=bar, workers=workers, aircraft=spec,
                                adjusted=inp.switch("adjusted", adjusted))
-        worn = f", brakes {g.wear:.0%} worn" if g.wear else ""
+        worn = f", brakes {100 * g.wear:.3g} % worn" if g.wear else ", new brakes"
         return ScheduleResult("cooling-schedule", sched, f"{ac.display_name} ({m} model, {ac.physics.name} physics{worn})")
     return tracked(run)

@@ -7,7 +7,7 @@ from typing import Any
 
 from brake_model.api._common import recorded
 from brake_model.api.results import Result
-from brake_model.errors import ParameterError
+from brake_model.errors import ParameterError, Shown
 
 
 class SweepResult(Result):
@@ -56,6 +56,9 @@ def sweep(config: str | Path | dict, *, out: str | Path | None = None, workers: 
     from brake_model.apps.sweep_cluster import check_scheduler, security
     if max_cases is not None and not 1 <= max_cases <= 20_000_000:
         raise ParameterError("max_cases", max_cases, "-", "[1, 20000000]")
+    if not isinstance(config, (str, Path, dict)):
+        raise ParameterError("config", Shown(config, f"(a {type(config).__name__})"), "-",
+                             "a .toml file's path or a dict of its tables")
     cfg = load_config(config if isinstance(config, dict) else Path(config), max_cases=max_cases)
     flags.check_workers(workers, allow_many_workers, many_flag=True)
     if workers is not None and scheduler is not None:

@@ -71,7 +71,8 @@ QUANTITIES: dict[str, Quantity] = {
                                 "from the coldest day to a hot wheel well", _c),
     "brake_temp_c": Quantity("heat-stack temperature at brakes on (rto: at brake release)", "C", -60.0, 1_000.0,
                              "from the coldest day to a stack far beyond its limits", _c),
-    "takeoff_limit_c": Quantity("highest heat-stack temperature allowed at the takeoff", "C", -60.0, 1_000.0,
+    "takeoff_limit_c": Quantity("highest brake temperature allowed at the takeoff (best-estimate: the sensor's "
+                                "reading and its peak to come; paper: the heat stack)", "C", -60.0, 1_000.0,
                                 "from the coldest day to a stack far beyond its limits", _c),
     "target_temp_c": Quantity("temperature to cool to", "C", -60.0, 1_000.0,
                               "from the coldest day to a stack far beyond its limits", _c),

@@ -163,3 +163,32 @@ def stop_figure(result: Any, limit_c: float | None = None) -> Any:
     fig.suptitle(f"{result.title}\n{case}; {s.get('physics', '')} physics", fontsize=10)
     fig.tight_layout()
     return fig
+
+
+def turnaround_figure(result: Any) -> Any:
+    """The picture of a turnaround's Result: the heat stack through the whole sequence (and, on the
+    heat network, the housing, wheel, fuse plug and sensor), the takeoff limit on what it judges,
+    and the events' starts."""
+    from matplotlib.figure import Figure
+    h, s = result.history, result.summary
+    fig = Figure(figsize=(10.0, 4.6))
+    ax = fig.subplots(1, 1)
+    minutes = h["time_s"] / 60.0
+    ax.plot(minutes, h["brake_temp_c"], label="heat stack")
+    for col in ("housing_temp_c", "wheel_temp_c", "fuse_plug_temp_c", "indicated_temp_c"):
+        if col in h:
+            ax.plot(minutes, h[col], lw=1.0, label=col.removesuffix("_temp_c").replace("_", " "))
+    on = "the reading" if s.get("takeoff_limit_on") == "indicated" else "the heat stack"
+    ax.axhline(s["takeoff_limit_c"], color="k", ls="--", lw=0.8, label=f"takeoff limit on {on}")
+    firsts = h.drop_duplicates("event")
+    for t, event in zip(firsts["time_s"] / 60.0, firsts["event"]):
+        if event.startswith(("landing", "turnaround", "RTO")) or event in ("taxi-in stop 1", "taxi-out stop 1"):
+            ax.axvline(t, color="0.7", lw=0.6)
+            ax.text(t, ax.get_ylim()[1], f" {event}", rotation=90, va="top", fontsize=7, color="0.4")
+    ax.set(xlabel="time from the touchdown [min]", ylabel="temperature [C]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    case = case_text(getattr(result, "inputs", {}) or {})
+    fig.suptitle(f"{result.title}\n{case}; {s.get('physics', '')} physics", fontsize=10)
+    fig.tight_layout()
+    return fig

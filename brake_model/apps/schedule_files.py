@@ -14,7 +14,8 @@ def _f(x: float | None) -> str:
 
 def schedule_tables(s: dict[str, Any]) -> dict[str, Any]:
     """The schedule's tables as pandas DataFrames (long form for the reference energy), each with
-    ``attrs`` saying what made it (aircraft, physics set, model) and the energy basis; the cooling
+    ``attrs`` saying what made it (aircraft, physics set, model), for which brakes (wear) and the
+    energy basis; the cooling
     table with the indicated peak and its BTMS reading (None without a display scale)."""
     import pandas as pd
     r = s["reference_energy"]
@@ -31,7 +32,7 @@ def schedule_tables(s: dict[str, Any]) -> dict[str, Any]:
     out = {"reference_energy": pd.DataFrame(rows), "adjusted_energy": adj, "cooling": cool}
     for df in out.values():
         df.attrs.update(aircraft=s["aircraft"], physics=s.get("physics", ""), model=s["model"],
-                        energy_basis=s.get("energy_basis", ""))
+                        wear=s.get("conditions", {}).get("wear", 0.0), energy_basis=s.get("energy_basis", ""))
     return out
 
 

@@ -167,15 +167,19 @@ def toml_shaped(config: dict, where: str = "config") -> dict[str, Any]:
                 if not isinstance(k, str):
                     raise ParameterError(f"{at}[{k!r}]", Shown(k), "-", "a key that is text, as a TOML file's")
             return {k: shaped(x, f"{at}.{k}") for k, x in v.items()}
-        if isinstance(v, (np.ndarray, np.generic)):
-            v = v.tolist()             # a list, or a Python number
+        if isinstance(v, (np.ndarray, np.generic)) or hasattr(v, "to_list") or isinstance(v, range):
+            v = v.tolist() if hasattr(v, "tolist") else list(v)      # a list, or a Python number
         if isinstance(v, (list, tuple)):
             return [shaped(x, at) for x in v]
         return v
-    return shaped(config, where)
+    try:
+        return shaped(config, where)
+    except RecursionError:
+        raise ParameterError(where, "(a dict that holds itself)", "-", "a dict of the config's tables, "
+                             "as a TOML file's") from None
 
 
-def read_toml(path: Path, name: str = "CONFIG") -> dict[str, Any]:
+def read_toml(path: Path, name: str = "config") -> dict[str, Any]:
     """A TOML input file (a sweep config, a schedule grid) as a dict, or a one-line refusal naming
     the input ``name`` and the path: missing, a folder, unreadable, over 1 MiB, not TOML."""
     try:
@@ -212,7 +216,8 @@ def _sweep_table(raw: dict[str, Any], path: Path) -> tuple[str, int, tuple[str, 
             raise _err(path, f"unknown key {k} (known: {', '.join(sorted(_TOP))})")
     sw = raw.get("sweep")
     if not isinstance(sw, dict):
-        raise _err(path, "missing table [sweep]")
+        raise _err(path, "missing table [sweep]" if sw is None and "sweep" not in raw else
+                   f"sweep = {sw!r} must be a table (model, aircraft, outputs, ...)")
     for k in sw:
         if k not in _SWEEP:
             raise _err(path, f"unknown key sweep.{k} (known: {', '.join(sorted(_SWEEP))})")
@@ -223,8 +228,8 @@ def _sweep_table(raw: dict[str, Any], path: Path) -> tuple[str, int, tuple[str, 
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise _err(path, f"sweep.seed = {seed!r} must be an integer >= 0")
     outputs = sw.get("outputs", list(OUTPUTS[model]))
-    if not isinstance(outputs, list) or not all(isinstance(o, str) for o in outputs):
-        raise _err(path, f"sweep.outputs = {outputs!r} must be a list of output names")
+    if not isinstance(outputs, list) or not outputs or not all(isinstance(o, str) for o in outputs):
+        raise _err(path, f"sweep.outputs = {outputs!r} must be a non-empty list of output names")
     known = OUTPUTS[model] + OPTIONAL_OUTPUTS[model]
     for o in outputs:
         if o not in known:
@@ -264,7 +269,7 @@ def _value(path: Path, model: str, key: str, v: Any) -> Any:
     if isinstance(v, float) and v != v and isinstance(default, float) and default != default:
         return v            # nan: "not given", the input's default (no engine failure, the ISA day)
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise _err(path, f"{key} = {v!r} must be a finite number [{unit}]"
+        raise _err(path, f"{key} = {v!r} must be a finite number in [{lo:g}, {hi:g}] {unit}"
                    + (" (or nan: not given)" if isinstance(default, float) and default != default else ""))
     why = QUANTITIES[key].problem(float(v))
     if why:
@@ -306,9 +311,15 @@ def _grid(raw: dict[str, Any], path: Path, model: str) -> dict[str, _Axis]:
                 raise _err(path, f"grid.{key}: range reversed (start {start} > stop {stop})")
             grid[key] = _Axis(span=(start, stop, n))     # every point lies in [start, stop]: in range
         elif isinstance(val, list) and val:
-            grid[key] = _Axis(values=tuple(_value(path, model, key, v) for v in val))
+            if any(isinstance(v, (list, dict)) for v in val):
+                raise _err(path, f"grid.{key} = {val!r} must be a list of values, not of lists or tables")
+            values = tuple(_value(path, model, key, v) for v in val)
+            twice = [v for i, v in enumerate(values) if v in values[:i]]
+            if twice:
+                raise _err(path, f"grid.{key} gives {twice[0]!r} twice: each case would run twice")
+            grid[key] = _Axis(values=values)
         else:
-            raise _err(path, f"grid.{key} must be a non-empty list or {{start, stop, num}}")
+            raise _err(path, f"grid.{key} = {val!r} must be a non-empty list or {{start, stop, num}}")
     return grid
 
 
@@ -325,6 +336,9 @@ def _random(raw: dict[str, Any], path: Path, model: str) -> tuple[int, dict[str,
     ranges = rnd.get("ranges", {})
     if not isinstance(ranges, dict):
         raise _err(path, f"random.ranges = {ranges!r} must be a table of [lo, hi]")
+    if rnd and not ranges:
+        raise _err(path, f"random.count = {count!r} draws nothing without random.ranges: each case would run "
+                         f"{count!r} times the same")
     out = {}
     for key, r in ranges.items():
         if not (isinstance(r, list) and len(r) == 2):

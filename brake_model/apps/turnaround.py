@@ -4,13 +4,16 @@ temperature through all of it, the available brake energy at takeoff (Eq 24), th
 cooling schedule (time until the brakes are below a takeoff limit such as 150 C) and whether the
 RTO melts the wheels' fuse plugs in the ground soak after it (:mod:`brake_model.solvers.heat_soak`).
 
-The heat stack is the lumped model (C4): each braking event adds its brake energy and runs the
-constant-deceleration solution (C11) with its cooling; between events it cools by (C12). SI units.
+Each braking event's heat is the constant-deceleration solution's (C11). The physics set's heat
+path (``Turnaround.heat_path``) carries the brake through the sequence: the paper's lumped stack
+(C4), each event running C11 with its cooling and cooling by (C12) between them; or the heat
+network of :mod:`brake_model.solvers.heat_soak` (stack, housing, wheel, fuse plug, sensor), each
+event's heat into its stack and each soak integrated. SI units.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 import pandas as pd
@@ -92,6 +95,10 @@ def _check_inputs(x: Turnaround) -> None:
         raise ParameterError("heat_path", x.heat_path, "-", "lumped or network")
 
 
+#: the history's columns of the heat network's nodes beyond the stack (the network heat path)
+NODE_COLUMNS = ("housing_temp_c", "wheel_temp_c", "fuse_plug_temp_c", "indicated_temp_c")
+
+
 class _Brake:
     """The brake through the turnaround's sequence on the lumped stack (``x.heat_path`` "lumped"):
     each stop the constant-deceleration solution (C11) with its cooling, each soak (C12) at the
@@ -100,6 +107,7 @@ class _Brake:
 
     def __init__(self, ac: AircraftParameters, x: Turnaround) -> None:
         self.ac, self.x, self.t, self.stack = ac, x, 0.0, x.initial_temp
+        self.gate_stack = x.initial_temp      #: the stack at the gate, after the taxi-in [K]
         self.rows: list[dict] = []
         self.sequence: list[tuple] = []
 
@@ -135,11 +143,16 @@ class _NetworkBrake(_Brake):
     """The brake on the heat network (``x.heat_path`` "network": stack, housing, wheel, fuse plug,
     sensor; :mod:`brake_model.solvers.heat_soak`, the heat path the cooling schedule is made and
     calibrated with): each stop's heat (C11's) into its stack, each soak integrated on the ground
-    in the airport's still air or gear down; ``state`` every node's temperature [K]."""
+    in the airport's still air or gear down; ``state`` every node's temperature [K], each in the
+    history (:data:`NODE_COLUMNS`)."""
 
     def __init__(self, ac: AircraftParameters, x: Turnaround) -> None:
         super().__init__(ac, x)
         self.state = np.full(5, x.initial_temp)
+
+    def record(self, event: str, dt: float = 0.0, temp: float | None = None, nodes: np.ndarray | None = None) -> None:
+        super().record(event, dt, temp)
+        self.rows[-1].update(zip(NODE_COLUMNS, (self.state if nodes is None else nodes)[1:] - ZERO_C))
 
     def _stopped(self, event: str, s: Any, heat: float) -> None:
         from brake_model.solvers import heat_soak as hs
@@ -152,8 +165,8 @@ class _NetworkBrake(_Brake):
         if duration <= 0.0:
             return
         soak = _soak_through(self.ac, self.x, duration, airborne, self.state)
-        for tt, temp in zip(soak.time[1:], soak.temps[0, 1:]):
-            self.record(event, float(tt), float(temp))
+        for k in range(1, soak.time.size):
+            self.record(event, float(soak.time[k]), float(soak.temps[0, k]), soak.temps[:, k])
         self.state = soak.temps[:, -1].copy()
         self.stack = float(self.state[0])
         self.t += duration
@@ -165,19 +178,7 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     _check_inputs(x)
     n = ac.airplane.braked_wheels
     b = _NetworkBrake(ac, x) if x.heat_path == "network" else _Brake(ac, x)
-    b.record("start")
-    e_land = b.brake("landing", x.landing_mass, x.landing_speed, x.landing_decel, x.landing_brake_share)
-    peak_landing = b.stack
-    for i in range(x.taxi_stops_in):
-        b.cool("taxi-in", x.taxi_gap, x.h_ground)
-        b.brake(f"taxi-in stop {i + 1}", x.landing_mass, x.taxi_speed, x.taxi_decel)
-    at_gate, gate = b.stack, len(b.sequence)    # where the cooling schedule starts; the turnaround's soak next
-    b.cool("turnaround" + (" (gear-down airborne cooling)" if x.cooling == "airborne" else ""), x.turnaround,
-           x.h_airborne if x.cooling == "airborne" else x.h_ground, x.cooling == "airborne")
-    t_turn_end = b.t
-    for i in range(x.taxi_stops_out):
-        b.brake(f"taxi-out stop {i + 1}", x.takeoff_mass, x.taxi_speed, x.taxi_decel)
-        b.cool("taxi-out", x.taxi_gap, x.h_ground)
+    e_land, peak_landing, gate, t_turn_end = _to_the_takeoff(b, x)
     T_takeoff, at_takeoff = b.stack, list(b.sequence)
     # available energy at the takeoff, Eq (24), and the V_MBE it allows
     too_hot = T_takeoff >= ac.max_heat_stack_temp
@@ -185,13 +186,16 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     vmbe = None if too_hot or budget.abe <= 0 else float(vmbe_for(ac, x.takeoff_mass, brake_temp=T_takeoff,
                                                                   wear=x.wear).result.ground_speed)
     state = b.state if isinstance(b, _NetworkBrake) else _network_through(ac, x, at_takeoff)
-    if x.heat_path == "network":       # the limit as a crew reads it: the sensor
-        judged = float(state[I])
-        wait = _indicated_wait(ac, x, _network_through(ac, x, at_takeoff[:gate]), at_takeoff[gate + 1:])
+    at_gate = _network_through(ac, x, at_takeoff[:gate])
+    if x.heat_path == "network":       # the limit as a crew reads it: the sensor, and its peak still to come
+        after = _takeoff_after(ac, x, at_gate, at_takeoff[gate + 1:])
+        judged, wait = reading_to_its_peak(ac, x, state), _indicated_wait(ac, x, after)
+        vmbe_wait = _vmbe_wait(ac, x, lambda w: float(after(w)[0]))
     else:
-        judged, wait = T_takeoff, _ground_cooling_needed(ac, x, at_gate)
+        judged, wait = T_takeoff, _ground_cooling_needed(ac, x, b.gate_stack)
+        vmbe_wait = _vmbe_wait(ac, x, lambda w: _takeoff_temp(ac, x, b.gate_stack, w))
     e_rto = b.brake("RTO", x.takeoff_mass, x.v1, x.rto_decel, x.rto_brake_share)
-    plugs = _fuse_plugs(ac, x, e_land / n, e_rto / n, state)      # (the stops' heat per brake)
+    plugs = _fuse_plugs(ac, x, e_land / n, e_rto / n, state, at_gate)      # (the stops' heat per brake)
     return TurnaroundResult(pd.DataFrame(b.rows), {
         "fit_for_takeoff": _fit_for_takeoff(plugs, judged <= x.takeoff_limit, vmbe is not None and x.v1 <= vmbe),
         "landing_brake_energy_j": e_land / x.landing_heat_share, "landing_brake_heat_j": e_land,
@@ -201,8 +205,9 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
         "rto_brakes_on_gs_kt": x.v1 / KT, "v1_within_vmbe": None if vmbe is None else x.v1 <= vmbe,
         "takeoff_limit_c": x.takeoff_limit - ZERO_C,
         "takeoff_limit_on": "indicated" if x.heat_path == "network" else "heat-stack",
-        "below_limit_at_takeoff": judged <= x.takeoff_limit,
-        "ground_cooling_needed_min": None if wait is None else wait / 60.0, "turnaround_min": x.turnaround / 60.0,
+        "judged_temp_at_takeoff_c": judged - ZERO_C, "below_limit_at_takeoff": judged <= x.takeoff_limit,
+        "ground_cooling_needed_min": None if wait is None else wait / 60.0,
+        "ground_cooling_until_fit_min": _until_fit(plugs, (wait, vmbe_wait)), "turnaround_min": x.turnaround / 60.0,
         "rto_brake_energy_j": e_rto / x.rto_heat_share, "rto_brake_heat_j": e_rto,
         "peak_brake_temp_after_rto_c": b.stack - ZERO_C,
         **{f"{k}_{q}": getattr(x, f"{k}_{q.removesuffix('_mps2')}") for k in ("landing", "rto")
@@ -213,11 +218,45 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     })
 
 
+def _to_the_takeoff(b: _Brake, x: Turnaround) -> tuple[float, float, int, float]:
+    """The sequence up to the takeoff: the landing, the taxi-in with its stops, the turnaround (on
+    the ground or gear down), the taxi-out with its stops. Returns the landing's heat [J, all
+    brakes], the stack right after it [K], the index of the turnaround's soak in ``b.sequence``
+    (what comes before it brings the brake to the gate) and the time the turnaround ends [s]."""
+    b.record("start")
+    e_land = b.brake("landing", x.landing_mass, x.landing_speed, x.landing_decel, x.landing_brake_share)
+    peak_landing = b.stack
+    for i in range(x.taxi_stops_in):
+        b.cool("taxi-in", x.taxi_gap, x.h_ground)
+        b.brake(f"taxi-in stop {i + 1}", x.landing_mass, x.taxi_speed, x.taxi_decel)
+    gate = len(b.sequence)
+    b.gate_stack = b.stack
+    b.cool("turnaround" + (" (gear-down airborne cooling)" if x.cooling == "airborne" else ""), x.turnaround,
+           x.h_airborne if x.cooling == "airborne" else x.h_ground, x.cooling == "airborne")
+    t_turn_end = b.t
+    for i in range(x.taxi_stops_out):
+        b.brake(f"taxi-out stop {i + 1}", x.takeoff_mass, x.taxi_speed, x.taxi_decel)
+        b.cool("taxi-out", x.taxi_gap, x.h_ground)
+    return e_land, peak_landing, gate, t_turn_end
+
+
+def reading_to_its_peak(ac: AircraftParameters, x: Turnaround, state: np.ndarray) -> float:
+    """The temperature sensor's reading [K] at the brake's ``state`` (every node), or its peak
+    still to come on the ground, the higher: a reading that lags the stack is judged by where it
+    is going, not only where it is (the ground soak from ``state`` until the reading and the fuse
+    plug have passed their peaks)."""
+    from brake_model.solvers import heat_soak as hs
+    s = hs.soak(hs.network(ac, x.wear), 0.0, 0.0, [hs.ground_phase(4 * 3600.0, x.ambient, x.pressure_altitude)],
+                to_peak=True, state=state)
+    return float(s.temps[I].max())
+
+
 def _fit_for_takeoff(plugs: dict, below_limit: bool, within_vmbe: bool) -> bool | None:
-    """The verdict: the plugs whole after the landing, the brake at the limit or below (on the
-    basis ``Turnaround.limit_on``: the lumped stack, or the sensor's reading), V1 within the V_MBE
-    the lumped stack allows (plugs that melt after the RTO are that RTO's, not the dispatch's).
-    None where the file has no heat path for the plugs."""
+    """The verdict: the plugs whole after the landing and its taxi-in, the brake at the limit or
+    below (on the heat path ``Turnaround.heat_path``'s basis: the lumped stack, or the sensor's
+    reading and its peak to come), V1 within the V_MBE the stack at the takeoff allows (plugs that
+    melt after the RTO are that RTO's, not the dispatch's). None where the file has no heat path
+    for the plugs."""
     melted = plugs["fuse_plug_melts_after_landing"]
     return None if melted is None else (not melted and below_limit and within_vmbe)
 
@@ -305,24 +344,34 @@ def _ground_cooling_needed(ac: AircraftParameters, x: Turnaround, at_gate: float
 LONGEST_WAIT = 48 * 3600.0
 
 
-def _indicated_wait(ac: AircraftParameters, x: Turnaround, at_gate: np.ndarray, taxi_out: list[tuple]) -> float | None:
-    """The ground wait [s] at the gate (the heat network's state ``at_gate``) after which the
-    sensor reads at or below the takeoff limit at the takeoff, the taxi-out's ``taxi_out``
-    sequence after the wait, and does for every longer wait: the reading lags the stack and rises
-    for some minutes after a landing, so a short wait may read lower than a longer one. The last
-    wait on 120 steps (0 and 1 min to 48 h, evenly in the logarithm) whose reading is above the
-    limit, then the root after it by Brent's method to 1 s; 0 when no wait reads above, None when
-    the longest still does."""
+def _takeoff_after(ac: AircraftParameters, x: Turnaround, at_gate: np.ndarray,
+                   taxi_out: list[tuple]) -> Callable[[float], np.ndarray]:
+    """The heat network's state [K] at the takeoff after a ground wait [s] at the gate: the state
+    ``at_gate``, one soak of 48 h in the airport's still air read at the wait (linear between its
+    steps of at most a minute), then the taxi-out's ``taxi_out`` sequence."""
+    from brake_model.solvers import heat_soak as hs
+    gate_soak = hs.soak(hs.network(ac, x.wear), 0.0, 0.0, [hs.ground_phase(LONGEST_WAIT, x.ambient, x.pressure_altitude)],
+                        state=at_gate)
+
+    def at_takeoff(wait: float) -> np.ndarray:
+        state = np.array([np.interp(wait, gate_soak.time, node) for node in gate_soak.temps])
+        return _network_through(ac, x, taxi_out, state)
+    return at_takeoff
+
+
+def _indicated_wait(ac: AircraftParameters, x: Turnaround, after: Callable[[float], np.ndarray]) -> float | None:
+    """The ground wait [s] at the gate after which the sensor's reading at the takeoff (``after``:
+    :func:`_takeoff_after`) and its peak still to come (:func:`reading_to_its_peak`) are at or below
+    the takeoff limit, and are for every longer wait: the reading lags the stack and rises for some
+    minutes after a landing. The last wait on 120 steps (0 and 1 min to 48 h, evenly in the
+    logarithm) whose reading is above the limit, then the root after it by Brent's method to 1 s;
+    0 when no wait reads above, None when the longest still does."""
     from scipy.optimize import brentq
 
-    from brake_model.solvers import heat_soak as hs
-    net = hs.network(ac, x.wear)
     waits = np.concatenate(([0.0], np.geomspace(60.0, LONGEST_WAIT, 119)))
-    gate_soak = hs.soak(net, 0.0, 0.0, [hs.ground_phase(LONGEST_WAIT, x.ambient, x.pressure_altitude)], state=at_gate)
 
     def excess(wait: float) -> float:
-        state = np.array([np.interp(wait, gate_soak.time, node) for node in gate_soak.temps])
-        return float(_network_through(ac, x, taxi_out, state)[I]) - x.takeoff_limit
+        return reading_to_its_peak(ac, x, after(wait)) - x.takeoff_limit
     over = [k for k, w in enumerate(waits) if excess(w) > 0.0]
     if not over:
         return 0.0
@@ -330,6 +379,34 @@ def _indicated_wait(ac: AircraftParameters, x: Turnaround, at_gate: np.ndarray, 
     if k == len(waits) - 1:
         return None
     return float(brentq(excess, waits[k], waits[k + 1], xtol=1.0))
+
+
+def _vmbe_wait(ac: AircraftParameters, x: Turnaround, stack_after: Callable[[float], float]) -> float | None:
+    """The ground wait [s] at the gate after which V1 is within the V_MBE the stack at the takeoff
+    allows (``stack_after``: that stack [K] after a wait [s]; it cools with the wait, so V_MBE only
+    rises): 0 when no wait is needed, None when 48 h are not enough (V1 beyond the V_MBE of a cold
+    brake); Brent's method to 1 s."""
+    from scipy.optimize import brentq
+
+    def short(wait: float) -> float:
+        t = stack_after(wait)
+        if t >= ac.max_heat_stack_temp or energy_budget(ac, x.wear, t).abe <= 0.0:
+            return x.v1                                     # no V_MBE at all
+        return x.v1 - float(vmbe_for(ac, x.takeoff_mass, brake_temp=t, wear=x.wear).result.ground_speed)
+    if short(0.0) <= 0.0:
+        return 0.0
+    if short(LONGEST_WAIT) > 0.0:
+        return None
+    return float(brentq(short, 0.0, LONGEST_WAIT, xtol=1.0))
+
+
+def _until_fit(plugs: dict, waits: tuple[float | None, float | None]) -> float | None:
+    """The ground wait [min] until the turnaround is fit for the takeoff: the limit's and V_MBE's
+    waits, the longer; None when the plugs melt after the landing (no wait mends them), when
+    either wait is None, or without a heat path for the plugs."""
+    if plugs["fuse_plug_melts_after_landing"] is not False or None in waits:
+        return None
+    return max(waits) / 60.0  # type: ignore[type-var]
 
 
 def _network_through(ac: AircraftParameters, x: Turnaround, sequence: list[tuple],
@@ -373,22 +450,23 @@ def _gear_down_grid(x: Turnaround) -> Any:
     return dataclasses.replace(g, gear_down_pressure_altitude=max(g.gear_down_pressure_altitude, x.pressure_altitude))
 
 
-def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: float, state: np.ndarray) -> dict:
+def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: float, state: np.ndarray,
+                at_gate: np.ndarray) -> dict:
     # e_land, e_rto: the heat per brake; each stop's energy (and the plugs' margin) on the
     # certification basis is that heat over the stop's heat share
-    """The fuse plugs: the ground soak after the landing (the brake at ``x.initial_temp`` before it)
-    and after the RTO (energies per brake [J]; the certification basis also in million ft-lb, the
-    cooling schedule's unit), the RTO's brake as the heat network has it at the takeoff (``state``,
+    """The fuse plugs: the ground soak after the landing and its taxi-in, from the brake at the
+    gate (``at_gate``, every node: the soak a brake left on the ground would have), and after the
+    RTO (energies per brake [J]; the certification basis also in million ft-lb, the cooling
+    schedule's unit), the RTO's brake as the heat network has it at the takeoff (``state``,
     :func:`_network_through`: its wheel lags the stack by many minutes; its sensor's reading there,
-    what a crew reads against a takeoff limit given as a reading). The network's
-    stack may differ from this command's lumped stack (the paper's C11-C12, for the available
-    energy and V_MBE): its heat also goes into the housing and the wheel, and leaves through them."""
+    what a crew reads against a takeoff limit given as a reading). On the lumped heat path the
+    network's stack differs from the lumped stack (the paper's C11-C12, for the available energy
+    and V_MBE): its heat also goes into the housing and the wheel, and leaves through them."""
     from brake_model.params.tracking import ignoring
     from brake_model.solvers import heat_soak as hs
     # (the soak's BTMS reading is not reported here: its display scale takes no part)
     with ignoring(*(("wheel_thermal", f"btms_scale_{k}") for k in ("low", "high", "max"))):
-        land = after_stop(ac, e_land, x.initial_temp, x.ambient, x.pressure_altitude, wear=x.wear,
-                          heat_share=x.landing_heat_share)
+        land = after_stop(ac, 0.0, float(at_gate[hs.S]), x.ambient, x.pressure_altitude, wear=x.wear, state=at_gate)
         rto = after_stop(ac, e_rto, float(state[hs.S]), x.ambient, x.pressure_altitude, wear=x.wear, state=state,
                          heat_share=x.rto_heat_share)
     return {"fuse_plug_peak_after_landing_c": land["fuse_plug_peak_c"],

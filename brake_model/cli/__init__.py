@@ -16,7 +16,7 @@ from typing import Any, Sequence
 from brake_model.apps.flags import flag_name
 from brake_model.cli.output import forget_created_folders, remove_created_folders
 from brake_model.cli.parser import build_parser
-from brake_model.errors import BrakeModelError, ParameterError
+from brake_model.errors import BrakeModelError, ParameterError, SolverError
 
 __all__ = ["build_parser", "main", "run"]
 
@@ -112,8 +112,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"brake-model {args.command}: {exc}", file=sys.stderr)
             return 130
         remove_created_folders()            # a refusal leaves no empty output folder behind
-        # a refusal that is not of one input (the airplane would fly) may still name a keyword
-        text = str(exc) if isinstance(exc, ParameterError) else flag_words(str(exc), args)
+        # a solver's refusal (the airplane would fly) may name the keyword of the input behind it; a
+        # data file's names the file's own keys, which are not flags
+        text = flag_words(str(exc), args) if isinstance(exc, SolverError) else str(exc)
         print(f"brake-model {args.command}: error: {text}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -136,7 +136,8 @@ def cmd_turnaround(args: argparse.Namespace) -> None:
 
 def cmd_cooling_schedule(args: argparse.Namespace) -> None:
     ac = api.load_aircraft(args.aircraft, physics=args.physics)     # (the default folder is the airplane's)
-    out = out_dir("--out", args.out or f"out/cooling-schedule/{ac.label.replace(':', '_')}")
+    worn = f"-wear-{args.wear:g}" if args.wear else ""        # a worn brakes' schedule beside the new brakes'
+    out = out_dir("--out", args.out or f"out/cooling-schedule/{ac.label.replace(':', '_')}{worn}")
     show = sys.stderr.isatty() and not args.no_progress and not args.json
     r = api.cooling_schedule(args.aircraft, **given(args, api.cooling_schedule, progress=show))
     paths = r.write(out)

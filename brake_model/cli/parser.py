@@ -223,8 +223,8 @@ def _turnaround(sub: Any) -> None:
     c.q("oat_c", default_text="ISA at the airport")
     c.q("brake_temp_c", help="heat-stack temperature before the landing",
         default_text=f"{c.defaults['brake_temp_c']:g}, a brake after the last taxi-out and the cruise")
-    c.q("takeoff_limit_c", default_text=f"{c.defaults['takeoff_limit_c']:g}, the dispatch limit of the A320 FCTM "
-        "(the brake energy of an RTO kept)")
+    c.q("takeoff_limit_c", default_text="the parameter set's dispatch limit, a reading (the B737-800's 192), where "
+        "it has one, else 150, the A320 FCTM's (the brake energy of an RTO kept)")
     c.q("wear")
     c.physics(_BEST_WHY)
     c.files("history")
@@ -238,7 +238,7 @@ def _cooling_schedule(sub: Any) -> None:
              "JSBSim full dynamics (about five times longer)")
     c.p.add_argument("--out", default=None, help="output folder of the CSV, PNG, HTML and JSON files (each file "
                      "replaced, the rest of the folder kept); "
-                     "default out/cooling-schedule/ID")
+                     "default out/cooling-schedule/ID, or ID-wear-X with --wear X")
     c.p.add_argument("--workers", type=int, default=c.defaults["workers"],
                      help="local worker processes (Dask) for the stops; default 1, in this process: a schedule's "
                           "stops take minutes, and worker processes pay their start-up (the sweep's default is 2)")

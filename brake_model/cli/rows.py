@@ -106,16 +106,22 @@ def landing(s: dict[str, Any]) -> list[Row]:
 
 def turnaround(s: dict[str, Any]) -> list[Row]:
     limit = s["takeoff_limit_c"]
-    on = "the sensor's reading" if s.get("takeoff_limit_on") == "indicated" else "the heat stack"
+    reading = s.get("takeoff_limit_on") == "indicated"
+    on, what = (("the reading (and its peak to come)", "the reading") if reading else ("the heat stack",) * 2)
+    ground = "" if s.get("inputs", {}).get("turnaround_cooling", "ground") == "ground" else " (had it waited on the ground)"
+    judged = [("judged_temp_at_takeoff_c", "the reading's peak from the takeoff on (what the limit judges)", "C",
+               ".1f")] if reading else []
     return [("fit_for_takeoff", "fit for the takeoff (plugs, limit, V_MBE)", "", "s"),
-            ("fuse_plug_melts_after_landing", "fuse plug melts after the landing", "", "s"),
+            ("fuse_plug_melts_after_landing", "fuse plug melts after the landing and its taxi-in", "", "s"),
             ("peak_brake_temp_after_landing_c", "peak after the landing", "C", ".1f"),
             ("brake_temp_at_takeoff_c", "heat stack at the takeoff", "C", ".1f"),
-            ("indicated_temp_at_takeoff_c", "temperature sensor's reading at the takeoff", "C", ".1f"),
-            ("below_limit_at_takeoff", f"{on} at or below {limit:g} C at the takeoff", "", "s"),
-            ("ground_cooling_needed_min", f"ground cooling needed for {on} to be at {limit:g} C at the takeoff"
+            ("indicated_temp_at_takeoff_c", "temperature sensor's reading at the takeoff", "C", ".1f"), *judged,
+            ("below_limit_at_takeoff", f"{on} at or below {limit:g} C", "", "s"),
+            ("ground_cooling_needed_min", f"ground cooling needed at the gate{ground} for {what} to stay at {limit:g} C"
              + (" (none: the taxi-out alone heats them above it)" if s.get("ground_cooling_needed_min", 0) is None
                 else ""), "min", ".1f"),
+            ("ground_cooling_until_fit_min", f"ground cooling needed at the gate{ground} to be fit (the limit and V_MBE)",
+             "min", ".1f"),
             ("available_energy_at_takeoff_j", "available brake energy at the takeoff, all brakes (Eq 24)", "J", ".4e"),
             ("vmbe_at_takeoff_gs_kt", "V_MBE at the takeoff (ground speed)", "kt", ".1f"),
             ("v1_within_vmbe", "V1 within V_MBE", "", "s"),
@@ -123,10 +129,10 @@ def turnaround(s: dict[str, Any]) -> list[Row]:
              "Mft-lb", ".2f"),
             ("rto_brake_energy_per_brake_mftlb", "RTO's brake energy per brake (certification basis)", "Mft-lb", ".2f"),
             ("peak_brake_temp_after_rto_c", "peak after an RTO at V1", "C", ".1f"),
-            ("fuse_plug_peak_after_landing_c", "fuse-plug peak after the landing", "C", ".1f"),
+            ("fuse_plug_peak_after_landing_c", "fuse-plug peak after the landing and its taxi-in", "C", ".1f"),
             ("fuse_plug_peak_after_rto_c", "fuse-plug peak after the RTO", "C", ".1f"),
             ("fuse_plug_melts_after_rto", "fuse plug melts after the RTO", "", "s"),
-            ("fuse_plug_margin_after_rto_j", "margin to the lowest melting energy", "J", ".4e")]
+            ("fuse_plug_margin_after_rto_j", "margin to the lowest melting energy, per brake", "J", ".4e")]
 
 
 SWEEP: list[Row] = [("cases", "cases in the config (kept)", "-", "d"),

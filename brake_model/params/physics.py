@@ -56,7 +56,7 @@ class PhysicsSet:
         mass at every brakes-on speed of the reference table, 80-180 KIAS) or "normal-touchdown"
         (each mass at the normal touchdown speeds below its VREF, where the file gives the VREF
         table; the grid otherwise)
-    turnaround_stops : the braking events of ``brake-model turnaround`` (its lumped stack, C11):
+    turnaround_stops : the braking events of ``brake-model turnaround`` (their heat, C11's):
         "constant-decel" (the command's constant decelerations, the landing's brakes taking 80 %
         of its kinetic energy, the RTO's all of it: the paper's analytic model) or "point-mass" (each
         share and mean deceleration those of the point-mass model's max-manual stop without reverse
