@@ -162,12 +162,29 @@ class ScheduleGrid:
     wear: float = 0.0
 
 
-def _numbers(v: Any) -> bool:
-    """Whether ``v`` is a finite number or a non-empty list of them (a grid's value, before its
-    ranges: brake_model.apps.schedule_grid checks those of a change)."""
+#: the [schedule.NAME] keys that hold a list (an axis); the others hold one number
+SCHEDULE_LISTS = ("oat_c", "pressure_altitude_ft", "brakes_on_kias", "reference_energy_mftlb", "cooling_energy_mftlb",
+                  "touchdown_below_vref_kt", "mass_kg")
+
+
+def _form_problem(key: str, v: Any) -> str:
+    """What a [schedule.NAME] value should be when it is not ("": it is): a non-empty list of
+    finite numbers, a whole number of at least 2 (mass_points) or a finite number (its range
+    checked by brake_model.apps.schedule_grid, as a grid file's)."""
     import math
-    items = v if isinstance(v, list) and v else [v]
-    return all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in items)
+
+    def number(x: Any) -> bool:
+        return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+    if key in SCHEDULE_LISTS:
+        return "" if isinstance(v, list) and v and all(number(x) for x in v) else "a non-empty list of numbers"
+    if key == "mass_points":
+        return "" if isinstance(v, int) and not isinstance(v, bool) and v >= 2 else "a whole number of at least 2"
+    return "" if number(v) else "a number"
+
+
+def schedule_table(name: str = "cooling") -> dict[str, Any]:
+    """The named [schedule.NAME] table of the scenario data as it is written (its values unchecked)."""
+    return dict(_table("schedule", name, SCHEDULE_KEYS, SCHEDULE_OPTIONAL))
 
 
 #: the keys of a [schedule.NAME] table (brake_model.apps.schedule_grid checks a change of each)
@@ -187,9 +204,9 @@ def schedule_grid(name: str = "cooling", changes: dict[str, Any] | None = None, 
     from brake_model.units import FT
     t = dict(_table("schedule", name, SCHEDULE_KEYS, SCHEDULE_OPTIONAL))
     for key, v in t.items():
-        if key != "description" and not _numbers(v):
-            raise DataFileError(f"{scenarios_dir() / 'paper.toml'}: [schedule.{name}] {key} = {v!r} is not a number "
-                                "or a list of numbers")
+        want = "" if key == "description" else _form_problem(key, v)
+        if want:
+            raise DataFileError(f"{scenarios_dir() / 'paper.toml'}: [schedule.{name}] {key} = {v!r} is not {want}")
     if t["worst_oat_c"] < t["ground_oat_c"]:     # the folder's own table (grid_from checks the changes)
         raise DataFileError(f"{scenarios_dir() / 'paper.toml'}: [schedule.{name}] worst_oat_c = {t['worst_oat_c']:g} C "
                             f"is below ground_oat_c = {t['ground_oat_c']:g} C: the caution zone's hottest day is no "

@@ -200,4 +200,43 @@ def test_a_scenario_folder_s_grid_value_of_the_wrong_kind_is_refused_in_one_line
     p = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-800", "--json"],
                        capture_output=True, text=True, env=env)
     assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
-    assert "[schedule.cooling] worst_oat_c = 'hot' is not a number" in p.stderr and "paper.toml" in p.stderr
+    assert "[schedule.cooling] worst_oat_c = 'hot': expected a number in [-60, 60] C" in p.stderr
+    assert "paper.toml" in p.stderr
+    # a command that takes the folder's grid without a grid of its own (the turnaround's gear-down air)
+    p = subprocess.run([sys.executable, "-m", "brake_model", "turnaround", "--aircraft", "B737-800",
+                        "--landing-mass-kg", "58000", "--takeoff-mass-kg", "66000", "--brakes-on-gs-kt", "150",
+                        "--turnaround-cooling", "gear-down"], capture_output=True, text=True, env=env)
+    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "worst_oat_c = 'hot' is not a number" in p.stderr
+
+
+@pytest.mark.parametrize("key, value, words", [("worst_oat_c", "[40]", "worst_oat_c = [40]: expected a number"),
+                                               ("oat_c", "20", "oat_c = 20: expected a list of 1 to 16"),
+                                               ("mass_points", "[2, 3]", "mass_points = [2, 3]: expected a number"),
+                                               ("soak_time_min", "-5", "soak_time_min = -5")])
+def test_a_scenario_folder_s_grid_of_the_wrong_form_or_range_is_refused_in_one_line(tmp_path, key, value, words):
+    from helpers import coarse_scenarios
+    env = coarse_scenarios(tmp_path / "sc", **{key: value})
+    p = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-800", "--json"],
+                       capture_output=True, text=True, env=env)
+    assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
+    assert words in p.stderr and "paper.toml" in p.stderr and "[schedule.cooling]" in p.stderr
+
+
+def test_a_data_file_s_keys_are_not_named_as_flags(tmp_path):
+    """A scenario file's own key in its refusal stays the file's word, though a flag shares it."""
+    from helpers import coarse_scenarios
+    env = coarse_scenarios(tmp_path / "sc")
+    text = (tmp_path / "sc" / "paper.toml").read_text()
+    (tmp_path / "sc" / "paper.toml").write_text(text.replace("\noat_c = [20]\n", "\n", 1))
+    p = subprocess.run([sys.executable, "-m", "brake_model", "cooling-schedule", "--aircraft", "B737-800",
+                        "--oat-c", "15"] if False else
+                       [sys.executable, "-m", "brake_model", "turnaround", "--aircraft", "B737-800",
+                        "--landing-mass-kg", "58000", "--takeoff-mass-kg", "66000", "--brakes-on-gs-kt", "150",
+                        "--turnaround-cooling", "gear-down"], capture_output=True, text=True, env=env)
+    assert p.returncode == 2 and "missing key oat_c" in p.stderr and "--oat-c" not in p.stderr, p.stderr
+
+
+def test_the_sweep_s_config_argument_is_named_as_its_usage_line_has_it(tmp_path):
+    p = subprocess.run([sys.executable, "-m", "brake_model", "sweep", str(tmp_path / "none.toml")],
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "CONFIG = " in p.stderr and "--config" not in p.stderr, p.stderr

@@ -302,6 +302,8 @@ def test_a_config_dict_is_its_file(tmp_path):
     ({"grid": {"v1_kcas": [120, 120]}}, r"grid.v1_kcas gives 120.0 twice"),
     ({"grid": {"v1_kcas": 120}}, r"grid.v1_kcas = 120 must be a non-empty list"),
     ({"grid": {"v1_kcas": [[110, 120]]}}, r"grid.v1_kcas = \[\[110, 120\]\] must be a list of values"),
+    ({"grid": {"v1_kcas": {"start": 120, "stop": 120, "num": 3}}}, r"gives one value 3 times"),
+    ({"grid": {"v1_kcas": [120, 150], "oat_c": [float("nan"), float("nan")]}}, r"grid.oat_c gives nan twice"),
 ])
 def test_a_config_that_would_run_nothing_or_twice_is_refused_in_one_line(change, message):
     """Configs that would make an empty dataset or the same case more than once are refused, each
@@ -333,3 +335,15 @@ def test_a_sweep_records_its_dict_config_as_plain_values(tmp_path):
         with pytest.raises(ParameterError, match=r"config = \(a (NoneType|list|int)\): expected a .toml file.s path or a "
                                                  "dict of its tables$"):
             bm.sweep(bad, out=tmp_path / "out")
+
+
+def test_a_config_that_holds_itself_and_one_draw_without_ranges():
+    """A dict that holds itself is refused in one line; one draw without ranges is just the grid."""
+    base = {"sweep": {"model": "point-mass-rto", "aircraft": "B737-800"}, "grid": {"v1_kcas": [120, 150]},
+            "fixed": {"mass_kg": 60000}}
+    loop = dict(base)
+    loop["fixed"] = {"mass_kg": 60000, "again": loop}
+    with pytest.raises(ParameterError, match=r"^config = \(a config that holds itself\)") as e:
+        load_config(loop)
+    assert "\n" not in str(e.value)
+    assert len(load_config({**base, "random": {"count": 1}}).cases) == 2

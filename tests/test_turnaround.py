@@ -230,7 +230,8 @@ def test_the_best_estimate_turnaround_follows_the_heat_network():
     assert s["available_energy_at_takeoff_j"] == pytest.approx(energy_budget(ac, 0.0, t).abe, rel=1e-12)
     assert s["vmbe_at_takeoff_gs_kt"] * KT == pytest.approx(
         float(vmbe_for(ac, 66_000.0, brake_temp=t, wear=0.0).result.ground_speed), rel=1e-12)
-    assert s["below_limit_at_takeoff"] is (s["indicated_temp_at_takeoff_c"] <= s["takeoff_limit_c"])
+    assert s["below_limit_at_takeoff"] is (s["judged_temp_at_takeoff_c"] <= s["takeoff_limit_c"])
+    assert s["judged_temp_at_takeoff_c"] >= s["indicated_temp_at_takeoff_c"]
     h = r.history
     before_rto = h[h.event == "taxi-out"].brake_temp_c.iloc[-1]
     assert before_rto == pytest.approx(s["brake_temp_at_takeoff_c"], rel=1e-12)
@@ -327,3 +328,13 @@ def test_the_wait_until_fit_makes_the_turnaround_fit():
         assert _network_turnaround(turnaround_min=fit + 0.1, physics=physics, **kw).summary["fit_for_takeoff"]
         late = _network_turnaround(turnaround_min=fit - 1.0, physics=physics, **kw).summary
         assert not late["fit_for_takeoff"]
+
+
+def test_a_plug_that_peaks_in_a_long_taxi_in_counts():
+    """A plug that peaks during a long taxi-in (a hundred stops on a hot day, worn brakes) is
+    reported at that peak after the landing, not at the lower one of its soak from the gate."""
+    r = _network_turnaround(landing_mass_kg=66_000.0, touchdown_kias=165.0, takeoff_mass_kg=70_000.0,
+                            brakes_on_gs_kt=130.0, turnaround_min=10.0, taxi_stops_in=100, wear=1.0, oat_c=45.0)
+    s, h = r.summary, r.history
+    gate = h[h.event == "turnaround"].time_s.iloc[0]
+    assert s["fuse_plug_peak_after_landing_c"] == pytest.approx(h[h.time_s < gate].fuse_plug_temp_c.max(), rel=1e-12)

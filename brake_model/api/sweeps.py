@@ -43,7 +43,7 @@ def sweep(config: str | Path | dict, *, out: str | Path | None = None, workers: 
           tls_key: str | None = None) -> SweepResult:
     """Run the cases of the sweep ``config`` (a TOML file: its model, aircraft, physics set, grid,
     random ranges and outputs; or a dict of the same tables, ``{"sweep": {...}, "grid": {...}}``,
-    whose grid axes may be tuples or numpy arrays, named ``config`` by default) that the dataset ``out`` (default out/sweeps/NAME) does not hold
+    whose grid axes may be tuples, ranges, numpy arrays or pandas Series, named ``config`` by default) that the dataset ``out`` (default out/sweeps/NAME) does not hold
     yet, on ``workers`` local worker processes (default 2: a sweep is parallel by nature) or on the
     Dask cluster at ``scheduler``; a rerun resumes. ``repair`` sets aside the parts that cannot be
     read (their cases run again) and writes a damaged _sweep.json anew. A ``tls://`` scheduler

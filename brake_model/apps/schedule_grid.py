@@ -111,11 +111,24 @@ def _changes(raw: Any, where: str) -> dict[str, Any]:
     return {key: _value(f"{where}{key}", GRID_KEYS[key], v) for key, v in raw.items()}
 
 
+def _check_folder() -> None:
+    """The scenario folder's own grid (a copy named by BRAKE_MODEL_SCENARIOS_DIR may change it),
+    each value checked as a grid file's, in one line naming the file, the table and the key."""
+    from brake_model.scenarios import schedule_table, scenarios_dir
+    where = f"{scenarios_dir() / 'paper.toml'}: [schedule.cooling] "
+    for key, v in schedule_table().items():
+        if key != "description":
+            _value(f"{where}{key}", GRID_KEYS[key], v)
+
+
 def grid_from(spec: Any) -> ScheduleGrid:
     """The schedule's grid: the shipped one (``spec`` None), a ScheduleGrid as it is, or the shipped
     one changed by ``spec``, a dict of its keys or the path of a TOML file of them (str or Path)."""
-    if spec is None or isinstance(spec, ScheduleGrid):
-        return spec or schedule_grid()
+    if isinstance(spec, ScheduleGrid):
+        return spec
+    _check_folder()
+    if spec is None:
+        return schedule_grid()
     if isinstance(spec, (str, Path)):
         from brake_model.apps.sweep_config import read_toml
         path = Path(spec)

@@ -175,8 +175,8 @@ def toml_shaped(config: dict, where: str = "config") -> dict[str, Any]:
     try:
         return shaped(config, where)
     except RecursionError:
-        raise ParameterError(where, "(a dict that holds itself)", "-", "a dict of the config's tables, "
-                             "as a TOML file's") from None
+        raise ParameterError(where, Shown(config, "(a config that holds itself)"), "-",
+                             "a dict of the config's tables, as a TOML file's") from None
 
 
 def read_toml(path: Path, name: str = "config") -> dict[str, Any]:
@@ -294,6 +294,11 @@ class _Axis:
         return [float(x) for x in np.linspace(*self.span)]
 
 
+def _same(a: Any, b: Any) -> bool:
+    """Whether two of an axis's values are one (nan, "not given", is one value)."""
+    return a == b or (isinstance(a, float) and isinstance(b, float) and a != a and b != b)
+
+
 def _grid(raw: dict[str, Any], path: Path, model: str) -> dict[str, _Axis]:
     table = raw.get("grid", {})
     if not isinstance(table, dict):
@@ -309,12 +314,15 @@ def _grid(raw: dict[str, Any], path: Path, model: str) -> dict[str, _Axis]:
             start, stop = (_value(path, model, key, val[k]) for k in ("start", "stop"))
             if stop < start:
                 raise _err(path, f"grid.{key}: range reversed (start {start} > stop {stop})")
+            if stop == start and n > 1:
+                raise _err(path, f"grid.{key} = {{start = {start:g}, stop = {stop:g}, num = {n}}} gives one value "
+                                 f"{n} times: each case would run {n} times")
             grid[key] = _Axis(span=(start, stop, n))     # every point lies in [start, stop]: in range
         elif isinstance(val, list) and val:
             if any(isinstance(v, (list, dict)) for v in val):
                 raise _err(path, f"grid.{key} = {val!r} must be a list of values, not of lists or tables")
             values = tuple(_value(path, model, key, v) for v in val)
-            twice = [v for i, v in enumerate(values) if v in values[:i]]
+            twice = [v for i, v in enumerate(values) if any(_same(v, u) for u in values[:i])]
             if twice:
                 raise _err(path, f"grid.{key} gives {twice[0]!r} twice: each case would run twice")
             grid[key] = _Axis(values=values)
@@ -336,7 +344,7 @@ def _random(raw: dict[str, Any], path: Path, model: str) -> tuple[int, dict[str,
     ranges = rnd.get("ranges", {})
     if not isinstance(ranges, dict):
         raise _err(path, f"random.ranges = {ranges!r} must be a table of [lo, hi]")
-    if rnd and not ranges:
+    if rnd and not ranges and count != 1:
         raise _err(path, f"random.count = {count!r} draws nothing without random.ranges: each case would run "
                          f"{count!r} times the same")
     out = {}

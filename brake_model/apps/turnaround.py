@@ -186,7 +186,8 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     vmbe = None if too_hot or budget.abe <= 0 else float(vmbe_for(ac, x.takeoff_mass, brake_temp=T_takeoff,
                                                                   wear=x.wear).result.ground_speed)
     state = b.state if isinstance(b, _NetworkBrake) else _network_through(ac, x, at_takeoff)
-    at_gate = _network_through(ac, x, at_takeoff[:gate])
+    taxi_in = np.full(5, x.initial_temp)        # each node's highest in the taxi-in, for the plugs' check
+    at_gate = _network_through(ac, x, at_takeoff[:gate], hottest=taxi_in)
     if x.heat_path == "network":       # the limit as a crew reads it: the sensor, and its peak still to come
         after = _takeoff_after(ac, x, at_gate, at_takeoff[gate + 1:])
         judged, wait = reading_to_its_peak(ac, x, state), _indicated_wait(ac, x, after)
@@ -195,7 +196,7 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
         judged, wait = T_takeoff, _ground_cooling_needed(ac, x, b.gate_stack)
         vmbe_wait = _vmbe_wait(ac, x, lambda w: _takeoff_temp(ac, x, b.gate_stack, w))
     e_rto = b.brake("RTO", x.takeoff_mass, x.v1, x.rto_decel, x.rto_brake_share)
-    plugs = _fuse_plugs(ac, x, e_land / n, e_rto / n, state, at_gate)      # (the stops' heat per brake)
+    plugs = _fuse_plugs(ac, x, e_land / n, e_rto / n, state, at_gate, taxi_in)      # (the stops' heat per brake)
     return TurnaroundResult(pd.DataFrame(b.rows), {
         "fit_for_takeoff": _fit_for_takeoff(plugs, judged <= x.takeoff_limit, vmbe is not None and x.v1 <= vmbe),
         "landing_brake_energy_j": e_land / x.landing_heat_share, "landing_brake_heat_j": e_land,
@@ -410,18 +411,22 @@ def _until_fit(plugs: dict, waits: tuple[float | None, float | None]) -> float |
 
 
 def _network_through(ac: AircraftParameters, x: Turnaround, sequence: list[tuple],
-                     state: np.ndarray | None = None) -> np.ndarray:
+                     state: np.ndarray | None = None, hottest: np.ndarray | None = None) -> np.ndarray:
     """Every node's temperature [K] (stack, housing, wheel, fuse plug, sensor) at the end of
     ``sequence`` (the whole of it: at the takeoff): the heat network taken through the turnaround's
     own sequence from ``x.initial_temp`` (or from every node's ``state``), each stop's heat into
-    the stack, each soak as :func:`_soak_through` has it."""
+    the stack, each soak as :func:`_soak_through` has it; ``hottest`` (five temperatures) is raised
+    in place to each node's highest on the way."""
     from brake_model.solvers import heat_soak as hs
     state = np.full(5, x.initial_temp) if state is None else np.array(state, dtype=float)
     for step in sequence:
         if step[0] == "stop":
             state = hs.stopped_state(ac, step[1], state, x.wear)
         elif step[1] > 0.0:
-            state = _soak_through(ac, x, step[1], step[2], state).temps[:, -1].copy()
+            temps = _soak_through(ac, x, step[1], step[2], state).temps
+            if hottest is not None:
+                np.maximum(hottest, temps.max(axis=1), out=hottest)
+            state = temps[:, -1].copy()
     return state
 
 
@@ -451,11 +456,12 @@ def _gear_down_grid(x: Turnaround) -> Any:
 
 
 def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: float, state: np.ndarray,
-                at_gate: np.ndarray) -> dict:
+                at_gate: np.ndarray, taxi_in: np.ndarray) -> dict:
     # e_land, e_rto: the heat per brake; each stop's energy (and the plugs' margin) on the
     # certification basis is that heat over the stop's heat share
     """The fuse plugs: the ground soak after the landing and its taxi-in, from the brake at the
-    gate (``at_gate``, every node: the soak a brake left on the ground would have), and after the
+    gate (``at_gate``, every node: the soak a brake left on the ground would have; a plug or a
+    reading that peaked in a long taxi-in, ``taxi_in``, each node's highest there, counts), and after the
     RTO (energies per brake [J]; the certification basis also in million ft-lb, the cooling
     schedule's unit), the RTO's brake as the heat network has it at the takeoff (``state``,
     :func:`_network_through`: its wheel lags the stack by many minutes; its sensor's reading there,
@@ -469,8 +475,13 @@ def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: flo
         land = after_stop(ac, 0.0, float(at_gate[hs.S]), x.ambient, x.pressure_altitude, wear=x.wear, state=at_gate)
         rto = after_stop(ac, e_rto, float(state[hs.S]), x.ambient, x.pressure_altitude, wear=x.wear, state=state,
                          heat_share=x.rto_heat_share)
+    if land["fuse_plug_peak_c"] is not None:      # (None: no heat path for the plugs)
+        land["fuse_plug_peak_c"] = max(land["fuse_plug_peak_c"], float(taxi_in[hs.P]) - ZERO_C)
+        land["fuse_plug_melts"] = land["fuse_plug_melts"] or taxi_in[hs.P] >= hs.network(ac, x.wear).melt
+        land["indicated_peak_c"] = max(land["indicated_peak_c"], float(taxi_in[hs.I]) - ZERO_C)
     return {"fuse_plug_peak_after_landing_c": land["fuse_plug_peak_c"],
-            "fuse_plug_melts_after_landing": land["fuse_plug_melts"],
+            "fuse_plug_melts_after_landing": bool(land["fuse_plug_melts"]) if land["fuse_plug_melts"] is not None
+            else None,
             "indicated_peak_after_landing_c": land["indicated_peak_c"],
             "landing_brake_energy_per_brake_j": e_land / x.landing_heat_share, "landing_brake_heat_per_brake_j": e_land,
             "landing_brake_energy_per_brake_mftlb": e_land / x.landing_heat_share / MFTLB,

@@ -25,6 +25,10 @@ _IDENT = re.compile(r"\b[a-z][a-z0-9]*(?:_[a-z0-9]+)+\b")
 _KEYWORD_VALUE = re.compile(r"\b([a-z][a-z0-9_]*)='([^']*)'")
 
 
+#: the commands' arguments without a flag, as their usage lines name them (``brake-model sweep CONFIG``)
+POSITIONALS = {"config": "CONFIG"}
+
+
 def flag_words(text: str, args: argparse.Namespace) -> str:
     """``text`` with the command's keywords it names as their flags (``brakes_on_gs_kt`` as
     ``--brakes-on-gs-kt``, ``model='dynamic'`` as ``--model dynamic``); other words kept."""
@@ -38,6 +42,8 @@ def in_flag_words(exc: ParameterError, args: argparse.Namespace) -> ParameterErr
     names, as the flags (``mass_kg`` as ``--mass-kg``, ``model='dynamic'`` as ``--model dynamic``);
     a switch as the flag typed (``--no-anti-skid``)."""
     dests = set(vars(args))
+    if exc.name in POSITIONALS:             # an argument without a flag: named as its usage line has it
+        return exc.renamed(POSITIONALS[exc.name])
     if exc.name.startswith("-") or exc.name not in dests:
         return exc
 

@@ -120,8 +120,9 @@ def turnaround(s: dict[str, Any]) -> list[Row]:
             ("ground_cooling_needed_min", f"ground cooling needed at the gate{ground} for {what} to stay at {limit:g} C"
              + (" (none: the taxi-out alone heats them above it)" if s.get("ground_cooling_needed_min", 0) is None
                 else ""), "min", ".1f"),
-            ("ground_cooling_until_fit_min", f"ground cooling needed at the gate{ground} to be fit (the limit and V_MBE)",
-             "min", ".1f"),
+            ("ground_cooling_until_fit_min", f"ground cooling needed at the gate{ground} to be fit (the limit and V_MBE)"
+             + (" (none: the plugs melt after the landing, or no wait brings the limit or V1 within V_MBE)"
+                if s.get("ground_cooling_until_fit_min", 0) is None else ""), "min", ".1f"),
             ("available_energy_at_takeoff_j", "available brake energy at the takeoff, all brakes (Eq 24)", "J", ".4e"),
             ("vmbe_at_takeoff_gs_kt", "V_MBE at the takeoff (ground speed)", "kt", ".1f"),
             ("v1_within_vmbe", "V1 within V_MBE", "", "s"),
