@@ -347,3 +347,20 @@ def test_a_config_that_holds_itself_and_one_draw_without_ranges():
         load_config(loop)
     assert "\n" not in str(e.value)
     assert len(load_config({**base, "random": {"count": 1}}).cases) == 2
+
+
+def test_a_dataset_of_another_config_says_which_key_differs(tmp_path):
+    """The refusal to resume another config's dataset names the first key that differs and both
+    values (the dataset's _sweep.json keeps its config)."""
+    import brake_model as bm
+    from brake_model.errors import BrakeModelError
+    cfg = {"sweep": {"model": "point-mass-rto", "aircraft": "B737-800", "name": "k"}, "grid": {"v1_kcas": [120, 150]},
+           "fixed": {"mass_kg": 60000}}
+    bm.sweep(cfg, out=tmp_path / "out", limit=0)
+    other = {**cfg, "grid": {"v1_kcas": [120, 140]}}
+    with pytest.raises(BrakeModelError, match=r"grid.v1_kcas is \[120, 150\] there, \[120, 140\] here\); choose "
+                                              r"another --out$") as e:
+        bm.sweep(other, out=tmp_path / "out", limit=0)
+    assert "\n" not in str(e.value)
+    with pytest.raises(BrakeModelError, match=r"fixed.mass_kg is 60000 there, 61000 here"):
+        bm.sweep({**cfg, "fixed": {"mass_kg": 61000}}, out=tmp_path / "out", limit=0)

@@ -338,3 +338,15 @@ def test_a_plug_that_peaks_in_a_long_taxi_in_counts():
     s, h = r.summary, r.history
     gate = h[h.event == "turnaround"].time_s.iloc[0]
     assert s["fuse_plug_peak_after_landing_c"] == pytest.approx(h[h.time_s < gate].fuse_plug_temp_c.max(), rel=1e-12)
+
+
+def test_the_reading_at_the_takeoff_on_the_737ng_display():
+    """The B737-800's reading at the takeoff on its BTMS display: the 737NG's scale, 0.0 to 9.9 over
+    100 to 1,200 F, linear; none for an airplane without a display scale (the A320's file)."""
+    s = _network_turnaround().summary
+    f = s["indicated_temp_at_takeoff_c"] * 9.0 / 5.0 + 32.0
+    # (the file gives the scale's ends in C to a hundredth: 37.78 and 648.89 C)
+    assert s["indicated_btms_at_takeoff"] == pytest.approx((f - 100.0) * 9.9 / 1100.0, abs=2e-4)
+    import brake_model as bm
+    a320 = bm.turnaround("A320", landing_mass_kg=58_000.0, takeoff_mass_kg=66_000.0, brakes_on_gs_kt=140.0).summary
+    assert a320["indicated_btms_at_takeoff"] is None

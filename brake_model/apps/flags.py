@@ -171,7 +171,8 @@ COLUMN_UNITS = {"_s": "s", "_m": "m", "_ft": "ft", "_kt": "kt", "_keas": "KEAS",
                 "_ratio": "-", "_coeff": "-", "_mftlb_per_mile": "Mft-lb/mile", "_bytes": "bytes"}
 #: result columns without a unit suffix: dimensionless, or text
 DIMENSIONLESS = {"sigma", "max_slip", "wear", "slip", "biot", "iterations", "energy_balance_rel_error",
-                 "headwind_factor", "tailwind_factor", "cg_main_share", "case_id", "steps", "indicated_peak_btms"}
+                 "headwind_factor", "tailwind_factor", "cg_main_share", "case_id", "steps", "indicated_peak_btms",
+                 "indicated_btms_at_takeoff"}
 
 
 def unit_of(column: str) -> str:

@@ -205,7 +205,8 @@ def _check_meta(out: Path, cfg: SweepConfig) -> None:
                                 f"keeps every readable part and writes it anew)") from None
         if digest != cfg.digest:
             raise BrakeModelError(f"{out} holds the results of another sweep config (digest {digest}, "
-                                  f"this one {cfg.digest}); choose another --out")
+                                  f"this one {cfg.digest}{_difference(m.get('config'), cfg.config)}); choose another "
+                                  "--out")
         from brake_model._version import __version__
         made_by = m.get("brake_model_version")
         if made_by != __version__:      # its rows and this version's would differ: one dataset, one version
@@ -215,11 +216,24 @@ def _check_meta(out: Path, cfg: SweepConfig) -> None:
         _write_meta(out, cfg)
 
 
+def _difference(there: Any, here: Any, at: str = "") -> str:
+    """The first key in which the dataset's config (``there``, its _sweep.json's) and this one
+    differ, in words ("": the dataset keeps no config, a dataset from before 0.7.0)."""
+    if not isinstance(there, dict) or not isinstance(here, dict):
+        return ""
+    for key in sorted(set(there) | set(here)):
+        a, b = there.get(key, "(not given)"), here.get(key, "(not given)")
+        if a != b:
+            deeper = _difference(a, b, f"{at}{key}.") if isinstance(a, dict) and isinstance(b, dict) else ""
+            return deeper or f": {at}{key} is {json.dumps(a)[:80]} there, {json.dumps(b)[:80]} here"
+    return ""
+
+
 def _write_meta(out: Path, cfg: SweepConfig) -> None:
     from brake_model._version import __version__
     text = json.dumps({"digest": cfg.digest, "model": cfg.model, "aircraft": cfg.aircraft, "physics": cfg.physics,
                        "cases": len(cfg.cases), "skipped": 0 if cfg.skipped is None else len(cfg.skipped),
-                       "name": cfg.name, "brake_model_version": __version__})
+                       "name": cfg.name, "brake_model_version": __version__, "config": cfg.config})
     _atomic_write(out / "_sweep.json", lambda tmp: tmp.write_text(text))
 
 

@@ -146,6 +146,8 @@ class SweepConfig:
     physics: str = "best-estimate"     #: the physics set every case runs in (brake_model.params.physics)
     #: the cases left out (``invalid_combinations = "skip"``): their inputs and ``reason``; index = case_id
     skipped: pd.DataFrame | None = None
+    #: the config as the digest hashes it (plain JSON: the dataset's _sweep.json keeps it, to say what differs)
+    config: dict | None = None
 
 
 def _err(path: Path, msg: str) -> DataFileError:
@@ -443,8 +445,9 @@ def load_config(path: Path | dict, max_cases: int | None = None) -> SweepConfig:
     # the physics set is part of what the dataset holds, given or by default
     # (and what an invalid combination does: the default said or not, one config)
     normal = {**raw, "physics": physics, "sweep": {**raw["sweep"], "invalid_combinations": invalid}}
-    digest = hashlib.sha256(json.dumps(_numbers_as_values(normal), sort_keys=True, default=str).encode()).hexdigest()[:16]
-    return SweepConfig(model, aircraft, seed, outputs, cases, digest, name, physics, skipped)
+    text = json.dumps(_numbers_as_values(normal), sort_keys=True, default=str)
+    digest = hashlib.sha256(text.encode()).hexdigest()[:16]
+    return SweepConfig(model, aircraft, seed, outputs, cases, digest, name, physics, skipped, json.loads(text))
 
 
 def _numbers_as_values(v: Any) -> Any:

@@ -488,6 +488,8 @@ def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: flo
             "wheel_temp_at_takeoff_c": float(state[hs.W]) - ZERO_C,
             "fuse_plug_temp_at_takeoff_c": float(state[hs.P]) - ZERO_C,
             "indicated_temp_at_takeoff_c": float(state[hs.I]) - ZERO_C,
+            # the reading on the airplane's display (a BTMS scale: the B737-800's), None without one
+            "indicated_btms_at_takeoff": None if ac.wheel_thermal is None else ac.wheel_thermal.btms(float(state[hs.I])),
             "rto_brake_energy_per_brake_j": e_rto / x.rto_heat_share, "rto_brake_heat_per_brake_j": e_rto,
             "rto_brake_energy_per_brake_mftlb": e_rto / x.rto_heat_share / MFTLB,
             "fuse_plug_peak_after_rto_c": rto["fuse_plug_peak_c"],

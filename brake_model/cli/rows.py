@@ -115,7 +115,9 @@ def turnaround(s: dict[str, Any]) -> list[Row]:
             ("fuse_plug_melts_after_landing", "fuse plug melts after the landing and its taxi-in", "", "s"),
             ("peak_brake_temp_after_landing_c", "peak after the landing", "C", ".1f"),
             ("brake_temp_at_takeoff_c", "heat stack at the takeoff", "C", ".1f"),
-            ("indicated_temp_at_takeoff_c", "temperature sensor's reading at the takeoff", "C", ".1f"), *judged,
+            ("indicated_temp_at_takeoff_c", "temperature sensor's reading at the takeoff", "C", ".1f"),
+            *([("indicated_btms_at_takeoff", "that reading on the BTMS display", "-", ".1f")]
+              if s.get("indicated_btms_at_takeoff") is not None else []), *judged,
             ("below_limit_at_takeoff", f"{on} at or below {limit:g} C", "", "s"),
             ("ground_cooling_needed_min", f"ground cooling needed at the gate{ground} for {what} to stay at {limit:g} C"
              + (" (none: the taxi-out alone heats them above it)" if s.get("ground_cooling_needed_min", 0) is None
