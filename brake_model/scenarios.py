@@ -202,7 +202,7 @@ def schedule_grid(name: str = "cooling", changes: dict[str, Any] | None = None, 
     of its keys, in their units: :func:`brake_model.apps.schedule_grid.grid_from`) over it and
     ``origin`` (where they come from) added to its description."""
     from brake_model.units import FT
-    t = dict(_table("schedule", name, SCHEDULE_KEYS, SCHEDULE_OPTIONAL))
+    t = schedule_table(name)
     for key, v in t.items():
         want = "" if key == "description" else _form_problem(key, v)
         if want:

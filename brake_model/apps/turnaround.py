@@ -23,7 +23,7 @@ from brake_model._checks import check
 from brake_model.paper.analytic import cooling_curve_for, energy_budget, oxidation_margin, vmbe_for
 from brake_model.errors import LiftOffError, ParameterError
 from brake_model.params import AircraftParameters
-from brake_model.solvers.heat_soak import I, after_stop
+from brake_model.solvers.heat_soak import I, S, after_stop
 from brake_model.units import KT, MFTLB, ZERO_C
 
 
@@ -168,7 +168,7 @@ class _NetworkBrake(_Brake):
         for k in range(1, soak.time.size):
             self.record(event, float(soak.time[k]), float(soak.temps[0, k]), soak.temps[:, k])
         self.state = soak.temps[:, -1].copy()
-        self.stack = float(self.state[0])
+        self.stack = float(self.state[S])
         self.t += duration
 
 
@@ -185,13 +185,13 @@ def run_turnaround(ac: AircraftParameters, x: Turnaround) -> TurnaroundResult:
     budget = None if too_hot else energy_budget(ac, x.wear, T_takeoff)
     vmbe = None if too_hot or budget.abe <= 0 else float(vmbe_for(ac, x.takeoff_mass, brake_temp=T_takeoff,
                                                                   wear=x.wear).result.ground_speed)
-    state = b.state if isinstance(b, _NetworkBrake) else _network_through(ac, x, at_takeoff)
     taxi_in = np.full(5, x.initial_temp)        # each node's highest in the taxi-in, for the plugs' check
     at_gate = _network_through(ac, x, at_takeoff[:gate], hottest=taxi_in)
+    state = b.state if isinstance(b, _NetworkBrake) else _network_through(ac, x, at_takeoff[gate:], at_gate)
     if x.heat_path == "network":       # the limit as a crew reads it: the sensor, and its peak still to come
         after = _takeoff_after(ac, x, at_gate, at_takeoff[gate + 1:])
         judged, wait = reading_to_its_peak(ac, x, state), _indicated_wait(ac, x, after)
-        vmbe_wait = _vmbe_wait(ac, x, lambda w: float(after(w)[0]))
+        vmbe_wait = _vmbe_wait(ac, x, lambda w: float(after(w)[S]))
     else:
         judged, wait = T_takeoff, _ground_cooling_needed(ac, x, b.gate_stack)
         vmbe_wait = _vmbe_wait(ac, x, lambda w: _takeoff_temp(ac, x, b.gate_stack, w))
@@ -329,20 +329,22 @@ def _ground_cooling_needed(ac: AircraftParameters, x: Turnaround, at_gate: float
     takeoff, the taxi-out's heat included (the root of the takeoff temperature less the limit,
     which falls with the wait; Brent's method to 1 s): 0 when no wait is needed, None when even
     brakes cooled to the OAT would be above it after the taxi-out."""
-    from scipy.optimize import brentq
-
-    def excess(wait: float) -> float:
-        return _takeoff_temp(ac, x, at_gate, wait) - x.takeoff_limit
-    if excess(0.0) <= 0.0:
-        return 0.0
-    longest = 48 * 3600.0
-    if excess(longest) > 0.0:
-        return None
-    return float(brentq(excess, 0.0, longest, xtol=1.0))
+    return _first_wait(lambda wait: _takeoff_temp(ac, x, at_gate, wait) - x.takeoff_limit)
 
 
 #: the longest ground wait the cooling needed looks at [s]
 LONGEST_WAIT = 48 * 3600.0
+
+
+def _first_wait(excess: Callable[[float], float]) -> float | None:
+    """The ground wait [s] at which ``excess`` (falling with the wait) reaches zero: 0 when it is
+    not above zero without a wait, None when it still is after LONGEST_WAIT; Brent's method to 1 s."""
+    from scipy.optimize import brentq
+    if excess(0.0) <= 0.0:
+        return 0.0
+    if excess(LONGEST_WAIT) > 0.0:
+        return None
+    return float(brentq(excess, 0.0, LONGEST_WAIT, xtol=1.0))
 
 
 def _takeoff_after(ac: AircraftParameters, x: Turnaround, at_gate: np.ndarray,
@@ -386,19 +388,13 @@ def _vmbe_wait(ac: AircraftParameters, x: Turnaround, stack_after: Callable[[flo
     """The ground wait [s] at the gate after which V1 is within the V_MBE the stack at the takeoff
     allows (``stack_after``: that stack [K] after a wait [s]; it cools with the wait, so V_MBE only
     rises): 0 when no wait is needed, None when 48 h are not enough (V1 beyond the V_MBE of a cold
-    brake); Brent's method to 1 s."""
-    from scipy.optimize import brentq
-
+    brake) (:func:`_first_wait`)."""
     def short(wait: float) -> float:
         t = stack_after(wait)
         if t >= ac.max_heat_stack_temp or energy_budget(ac, x.wear, t).abe <= 0.0:
             return x.v1                                     # no V_MBE at all
         return x.v1 - float(vmbe_for(ac, x.takeoff_mass, brake_temp=t, wear=x.wear).result.ground_speed)
-    if short(0.0) <= 0.0:
-        return 0.0
-    if short(LONGEST_WAIT) > 0.0:
-        return None
-    return float(brentq(short, 0.0, LONGEST_WAIT, xtol=1.0))
+    return _first_wait(short)
 
 
 def _until_fit(plugs: dict, waits: tuple[float | None, float | None]) -> float | None:
@@ -477,7 +473,7 @@ def _fuse_plugs(ac: AircraftParameters, x: Turnaround, e_land: float, e_rto: flo
                          heat_share=x.rto_heat_share)
     if land["fuse_plug_peak_c"] is not None:      # (None: no heat path for the plugs)
         land["fuse_plug_peak_c"] = max(land["fuse_plug_peak_c"], float(taxi_in[hs.P]) - ZERO_C)
-        land["fuse_plug_melts"] = land["fuse_plug_melts"] or taxi_in[hs.P] >= hs.network(ac, x.wear).melt
+        land["fuse_plug_melts"] = land["fuse_plug_melts"] or taxi_in[hs.P] >= land["fuse_plug_melt_c"] + ZERO_C
         land["indicated_peak_c"] = max(land["indicated_peak_c"], float(taxi_in[hs.I]) - ZERO_C)
     return {"fuse_plug_peak_after_landing_c": land["fuse_plug_peak_c"],
             "fuse_plug_melts_after_landing": bool(land["fuse_plug_melts"]) if land["fuse_plug_melts"] is not None

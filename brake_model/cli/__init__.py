@@ -25,10 +25,6 @@ _IDENT = re.compile(r"\b[a-z][a-z0-9]*(?:_[a-z0-9]+)+\b")
 _KEYWORD_VALUE = re.compile(r"\b([a-z][a-z0-9_]*)='([^']*)'")
 
 
-#: the commands' arguments without a flag, as their usage lines name them (``brake-model sweep CONFIG``)
-POSITIONALS = {"config": "CONFIG"}
-
-
 def flag_words(text: str, args: argparse.Namespace) -> str:
     """``text`` with the command's keywords it names as their flags (``brakes_on_gs_kt`` as
     ``--brakes-on-gs-kt``, ``model='dynamic'`` as ``--model dynamic``); other words kept."""
@@ -37,13 +33,21 @@ def flag_words(text: str, args: argparse.Namespace) -> str:
     return _IDENT.sub(lambda m: flag_name(m[0]) if m[0] in dests else m[0], text)
 
 
-def in_flag_words(exc: ParameterError, args: argparse.Namespace) -> ParameterError:
+def _command_parser(parser: Any, args: Any) -> Any:
+    """The parser of the command ``args`` ran (``brake-model sweep``'s, ...)."""
+    import argparse
+    return next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[args.command]
+
+
+def in_flag_words(exc: ParameterError, args: argparse.Namespace, positionals: dict[str, str] | None = None
+                  ) -> ParameterError:
     """The API's refusal in the command line's words: the keyword it names, and those its text
     names, as the flags (``mass_kg`` as ``--mass-kg``, ``model='dynamic'`` as ``--model dynamic``);
-    a switch as the flag typed (``--no-anti-skid``)."""
+    a switch as the flag typed (``--no-anti-skid``); an argument without a flag as its usage line
+    names it (``positionals``: ``config`` as ``CONFIG``)."""
     dests = set(vars(args))
-    if exc.name in POSITIONALS:             # an argument without a flag: named as its usage line has it
-        return exc.renamed(POSITIONALS[exc.name])
+    if exc.name in (positionals or {}):
+        return exc.renamed((positionals or {})[exc.name])
     if exc.name.startswith("-") or exc.name not in dests:
         return exc
 
@@ -72,7 +76,7 @@ def _given_once(parser: Any, args: Any, argv: list[str]) -> None:
         flag = tok.split("=")[0]
         key = flag.removeprefix("--no-") if flag.startswith("--no-") else flag.removeprefix("--")
         if key in seen:
-            sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[args.command]
+            sub = _command_parser(parser, args)
             twice = "twice" if seen[key] == flag else f"as {seen[key]} and as {flag}"
             sub.error(f"{flag} is given {twice}: give it once")
         seen[key] = flag
@@ -83,7 +87,7 @@ def _unknown(parser: Any, args: Any, extra: list[str]) -> None:
     of its flags (argparse says only "unrecognized arguments", in the program's name)."""
     import argparse
     import difflib
-    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction)).choices[args.command]
+    sub = _command_parser(parser, args)
     flags = sorted(o for a in sub._actions for o in a.option_strings if o.startswith("--"))
     first = next((x for x in extra if x.startswith("-")), extra[0])
     if not first.startswith("-"):
@@ -112,7 +116,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             try:
                 args.func(args)
             except ParameterError as exc:
-                raise in_flag_words(exc, args) from None
+                bare = {a.dest: a.metavar or a.dest.upper() for a in _command_parser(parser, args)._actions
+                        if not a.option_strings}
+                raise in_flag_words(exc, args, bare) from None
     except BrakeModelError as exc:
         if type(exc).__name__ == "SweepInterrupted":       # Ctrl-C: what was saved, how to resume
             print(f"brake-model {args.command}: {exc}", file=sys.stderr)
